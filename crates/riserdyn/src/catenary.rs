@@ -1,0 +1,1 @@
+//! Elastic catenary (placeholder, being written).

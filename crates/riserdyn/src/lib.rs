@@ -1,0 +1,18 @@
+//! # riserdyn
+//!
+//! Time-domain dynamics of a long flexible marine riser in the vertical plane, after
+//! Pollio & Mossa, *A comparison between two simple models of a slug flow in a long
+//! flexible marine riser*: a lumped-mass model with axial stiffness, bending,
+//! structural damping, submerged weight, Morison loads in Airy waves with added mass,
+//! seabed contact with friction, and (next) an internal slug flow.
+//!
+//! The library knows nothing of files or terminals: a [`model::Case`] goes in, samples
+//! stream out through an [`output::Recorder`]. All quantities are SI.
+#![warn(missing_docs)]
+
+pub mod catenary;
+pub mod model;
+pub mod output;
+pub mod vec2;
+
+pub use vec2::Vec2;

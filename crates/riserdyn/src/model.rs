@@ -1,0 +1,403 @@
+//! The validated description of one simulation: riser, ends, sea, waves, current,
+//! seabed, contents and run settings. All quantities SI.
+//!
+//! The field names are the case-file keys (`riser.length`, `ends.top`, …), so that a
+//! [`InvalidParameter`] from [`Case::validate`] names the key the user wrote.
+
+use crate::vec2::Vec2;
+
+/// The riser: geometry and material (paper Table 1).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Riser {
+    /// Unstretched length, m (> 0). Paper: 1400.
+    pub length: f64,
+    /// Number of elements N (≥ 2); the riser has N + 1 nodes. Paper: 80.
+    pub elements: usize,
+    /// Outer (hydrodynamic) diameter D_e, m (> 0). Paper: 0.396.
+    pub outer_diameter: f64,
+    /// Inner (bore) diameter D_i, m (0 ≤ D_i < D_e). Paper: 0.305.
+    pub inner_diameter: f64,
+    /// Structural mass per unit length m_s, kg/m (> 0). Paper: 165.
+    pub mass_per_length: f64,
+    /// Axial stiffness EA, N (> 0). Paper: 5e8.
+    pub axial_stiffness: f64,
+    /// Bending stiffness EJ, N m² (≥ 0). Paper: 1.208e5.
+    pub bending_stiffness: f64,
+    /// Poisson's ratio of the wall ν, in [0, 0.5] (MODEL-NOTES 2.0). Default 0.5;
+    /// the paper's literal eq. 10 is 0.
+    pub poisson_ratio: f64,
+    /// Critical damping ratio ξ of the axial structural damping (eq. 20), ≥ 0. Paper: 0.2.
+    pub damping_ratio: f64,
+    /// Normal drag coefficient C_d (Morison), ≥ 0. Paper: 1.
+    pub drag_coefficient: f64,
+    /// Normal added-mass coefficient C_a = c_in − 1, ≥ 0. Paper: 1.
+    pub added_mass_coefficient: f64,
+}
+
+impl Riser {
+    /// Outer cross-section area A_e = π D_e² / 4, m².
+    pub fn outer_area(&self) -> f64 {
+        std::f64::consts::PI * self.outer_diameter.powi(2) / 4.0
+    }
+
+    /// Bore area A_i = π D_i² / 4, m².
+    pub fn inner_area(&self) -> f64 {
+        std::f64::consts::PI * self.inner_diameter.powi(2) / 4.0
+    }
+
+    /// Unstretched element length L0 = length / N, m.
+    pub fn element_length(&self) -> f64 {
+        self.length / self.elements as f64
+    }
+}
+
+/// A prescribed harmonic motion of a pin, relative to its mean position:
+/// `r(t) = r0 + ramp(t) · amplitude · sin(2π t / period + phase)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HarmonicMotion {
+    /// Amplitude per axis `[ax, ay]`, m.
+    pub amplitude: Vec2,
+    /// Period, s (> 0).
+    pub period: f64,
+    /// Phase, rad.
+    pub phase: f64,
+    /// Duration of the smooth build-up, s (≥ 0; 0 starts at full amplitude).
+    pub ramp: f64,
+}
+
+/// The two pinned ends.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ends {
+    /// Mean position of the lower pin, m. Paper: (0, −555).
+    pub bottom: Vec2,
+    /// Mean position of the upper pin, m. Paper: (1200, −5).
+    pub top: Vec2,
+    /// Optional prescribed motion of the lower pin.
+    pub bottom_motion: Option<HarmonicMotion>,
+    /// Optional prescribed motion of the upper pin (a vessel's motion).
+    pub top_motion: Option<HarmonicMotion>,
+}
+
+/// The sea water.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sea {
+    /// Water density ρ_w, kg/m³ (> 0). Paper: 1024.
+    pub density: f64,
+    /// Gravitational acceleration g, m/s² (> 0). Default 9.81.
+    pub gravity: f64,
+    /// Water depth d, m (> 0), used by finite-depth waves and as the default seabed depth.
+    pub depth: f64,
+}
+
+/// Which linear wave theory gives the water kinematics.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WaveTheory {
+    /// Deep-water Airy theory, the paper's eq. 13, dispersion L = g T² / (2π).
+    Deep,
+    /// Finite-depth Airy theory, dispersion ω² = g k tanh(k d).
+    Finite,
+}
+
+/// A regular (monochromatic) Airy wave travelling in +x.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Waves {
+    /// Wave height H (crest to trough), m (≥ 0). Paper: 6.
+    pub height: f64,
+    /// Wave period T, s (> 0). Paper: 10.
+    pub period: f64,
+    /// Phase φ, rad, in the paper's eq. 13 convention cos(k x − ω t + φ).
+    pub phase: f64,
+    /// Theory for the kinematics.
+    pub theory: WaveTheory,
+    /// Duration of a smooth build-up of the wave amplitude, s (≥ 0; 0: none, the paper).
+    pub ramp: f64,
+}
+
+/// A steady horizontal current, piecewise linear in elevation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Current {
+    /// `(y, u)` pairs: elevation y (m, ≤ 0) and horizontal velocity u (m/s), sorted by
+    /// decreasing y; constant beyond the first and last points.
+    pub profile: Vec<(f64, f64)>,
+}
+
+/// A flat elastic seabed with Coulomb friction (paper eq. 23 and Fig. 5).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Seabed {
+    /// Depth of the seabed below mean water level, m (> 0).
+    pub depth: f64,
+    /// Normal stiffness k_s, N/m³: reaction per unit length = k_s · D_e · penetration.
+    pub normal_stiffness: f64,
+    /// Normal damping c_s, N s/m³: force per unit length = c_s · D_e · penetration rate.
+    pub normal_damping: f64,
+    /// Coulomb friction coefficient μ (≥ 0).
+    pub friction_coefficient: f64,
+    /// Velocity C_x below which friction is linear in the sliding velocity, m/s (> 0).
+    pub friction_velocity: f64,
+}
+
+/// What the riser carries. The internal-flow models come with the next issue; for now
+/// the riser is empty (the paper's T7).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Contents {
+    /// No contents: no internal weight, pressure or flow (paper test T7).
+    None,
+}
+
+/// The time integrator and its settings.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Integrator {
+    /// Adaptive Dormand–Prince 5(4) with an embedded error estimate.
+    DormandPrince {
+        /// Relative tolerance (> 0).
+        rtol: f64,
+        /// Absolute tolerance on displacements (m) and velocities (m/s) (> 0).
+        atol: f64,
+        /// Largest step, s (> 0).
+        max_step: f64,
+    },
+    /// Classical fixed-step Runge–Kutta 4.
+    Rk4 {
+        /// Time step, s; `None` takes `courant` times the axial stability limit.
+        time_step: Option<f64>,
+        /// Fraction of the stability limit used when `time_step` is `None`, in (0, 1].
+        courant: f64,
+    },
+}
+
+/// Run settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Simulation {
+    /// Simulated time, s (> 0). Paper: 400.
+    pub duration: f64,
+    /// Interval between results, s (> 0, ≤ duration). Paper: 0.1.
+    pub output_interval: f64,
+    /// Integrator.
+    pub integrator: Integrator,
+}
+
+/// One complete, validated simulation case.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Case {
+    /// Name of the case, free text.
+    pub name: String,
+    /// The riser.
+    pub riser: Riser,
+    /// The ends.
+    pub ends: Ends,
+    /// The sea.
+    pub sea: Sea,
+    /// Waves (`None`: still water).
+    pub waves: Option<Waves>,
+    /// Current (`None`: no current).
+    pub current: Option<Current>,
+    /// Seabed (`None`: free hanging).
+    pub seabed: Option<Seabed>,
+    /// Contents.
+    pub contents: Contents,
+    /// Run settings.
+    pub simulation: Simulation,
+}
+
+/// A parameter outside its physical range.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{key} = {value}: expected {expected}")]
+pub struct InvalidParameter {
+    /// Dotted case-file key, e.g. `riser.inner_diameter`.
+    pub key: String,
+    /// The offending value as written.
+    pub value: String,
+    /// What is expected, with the unit.
+    pub expected: String,
+}
+
+struct Checker {
+    problems: Vec<InvalidParameter>,
+}
+
+impl Checker {
+    fn fail(&mut self, key: &str, value: impl std::fmt::Display, expected: impl Into<String>) {
+        self.problems.push(InvalidParameter {
+            key: key.to_string(),
+            value: value.to_string(),
+            expected: expected.into(),
+        });
+    }
+
+    /// Requires a finite value with `ok(value)`.
+    fn finite(&mut self, key: &str, value: f64, ok: impl Fn(f64) -> bool, expected: &str) {
+        if !value.is_finite() || !ok(value) {
+            self.fail(key, value, expected);
+        }
+    }
+
+    fn positive(&mut self, key: &str, value: f64, unit: &str) {
+        self.finite(key, value, |v| v > 0.0, &format!("a finite number > 0 ({unit})"));
+    }
+
+    fn non_negative(&mut self, key: &str, value: f64, unit: &str) {
+        self.finite(key, value, |v| v >= 0.0, &format!("a finite number ≥ 0 ({unit})"));
+    }
+
+    fn point(&mut self, key: &str, p: Vec2) {
+        if !p.is_finite() {
+            self.fail(key, format!("[{}, {}]", p.x, p.y), "finite [x, y] in m");
+        }
+    }
+
+    fn motion(&mut self, key: &str, m: &HarmonicMotion) {
+        self.point(&format!("{key}.amplitude"), m.amplitude);
+        self.positive(&format!("{key}.period"), m.period, "s");
+        self.finite(&format!("{key}.phase"), m.phase, |_| true, "a finite angle (rad)");
+        self.non_negative(&format!("{key}.ramp"), m.ramp, "s");
+    }
+}
+
+impl Case {
+    /// Checks every parameter against its physical range and returns all problems found
+    /// (empty when the case can run).
+    pub fn validate(&self) -> Result<(), Vec<InvalidParameter>> {
+        let mut c = Checker { problems: Vec::new() };
+        let r = &self.riser;
+        c.positive("riser.length", r.length, "m");
+        if r.elements < 2 {
+            c.fail("riser.elements", r.elements, "an integer ≥ 2");
+        }
+        c.positive("riser.outer_diameter", r.outer_diameter, "m");
+        c.finite(
+            "riser.inner_diameter",
+            r.inner_diameter,
+            |v| v >= 0.0 && (v < r.outer_diameter || !r.outer_diameter.is_finite()),
+            &format!(
+                "a number ≥ 0 and below riser.outer_diameter = {} (m)",
+                r.outer_diameter
+            ),
+        );
+        c.positive("riser.mass_per_length", r.mass_per_length, "kg/m");
+        c.positive("riser.axial_stiffness", r.axial_stiffness, "N");
+        c.non_negative("riser.bending_stiffness", r.bending_stiffness, "N m^2");
+        c.finite(
+            "riser.poisson_ratio",
+            r.poisson_ratio,
+            |v| (0.0..=0.5).contains(&v),
+            "a number in [0, 0.5]",
+        );
+        c.non_negative("riser.damping_ratio", r.damping_ratio, "-");
+        c.non_negative("riser.drag_coefficient", r.drag_coefficient, "-");
+        c.non_negative("riser.added_mass_coefficient", r.added_mass_coefficient, "-");
+
+        let e = &self.ends;
+        c.point("ends.bottom", e.bottom);
+        c.point("ends.top", e.top);
+        for (key, p) in [("ends.bottom", e.bottom), ("ends.top", e.top)] {
+            if p.y >= 0.0 {
+                c.fail(
+                    key,
+                    format!("[{}, {}]", p.x, p.y),
+                    "y < 0 (m): the model holds the whole riser submerged, below mean water level",
+                );
+            }
+        }
+        let span = (e.top - e.bottom).norm();
+        if span.is_finite() && r.length.is_finite() && r.length <= span {
+            c.fail(
+                "riser.length",
+                r.length,
+                format!("more than the distance between the pins, {span:.6} m"),
+            );
+        }
+        if let Some(m) = &e.bottom_motion {
+            c.motion("ends.bottom_motion", m);
+        }
+        if let Some(m) = &e.top_motion {
+            c.motion("ends.top_motion", m);
+        }
+
+        let s = &self.sea;
+        c.positive("sea.density", s.density, "kg/m^3");
+        c.positive("sea.gravity", s.gravity, "m/s^2");
+        c.positive("sea.depth", s.depth, "m");
+        for (key, p) in [("ends.bottom", e.bottom), ("ends.top", e.top)] {
+            if p.y.is_finite() && s.depth.is_finite() && -p.y > s.depth {
+                c.fail(
+                    key,
+                    format!("[{}, {}]", p.x, p.y),
+                    format!("a point above the sea floor at sea.depth = {} m", s.depth),
+                );
+            }
+        }
+
+        if let Some(w) = &self.waves {
+            c.non_negative("waves.height", w.height, "m");
+            c.positive("waves.period", w.period, "s");
+            c.finite("waves.phase", w.phase, |_| true, "a finite angle (rad)");
+            c.non_negative("waves.ramp", w.ramp, "s");
+        }
+        if let Some(cur) = &self.current {
+            if cur.profile.is_empty() {
+                c.fail("current.profile", "[]", "at least one [y, u] pair (m, m/s)");
+            }
+            for (i, &(y, u)) in cur.profile.iter().enumerate() {
+                let key = format!("current.profile[{i}]");
+                if !(y.is_finite() && u.is_finite() && y <= 0.0) {
+                    c.fail(&key, format!("[{y}, {u}]"), "finite [y ≤ 0 (m), u (m/s)]");
+                }
+                if i > 0 && y >= cur.profile[i - 1].0 {
+                    c.fail(&key, format!("[{y}, {u}]"), "pairs ordered by decreasing y");
+                }
+            }
+        }
+        if let Some(b) = &self.seabed {
+            c.positive("seabed.depth", b.depth, "m");
+            if b.depth.is_finite() {
+                for (key, p) in [("ends.bottom", e.bottom), ("ends.top", e.top)] {
+                    // A pin more than a metre below the seabed is a mistake, not contact.
+                    if p.y.is_finite() && -p.y > b.depth + 1e-9 {
+                        c.fail(
+                            key,
+                            format!("[{}, {}]", p.x, p.y),
+                            format!("a point on or above the seabed at seabed.depth = {} m", b.depth),
+                        );
+                    }
+                }
+            }
+            c.non_negative("seabed.normal_stiffness", b.normal_stiffness, "N/m^3");
+            c.non_negative("seabed.normal_damping", b.normal_damping, "N s/m^3");
+            c.non_negative("seabed.friction_coefficient", b.friction_coefficient, "-");
+            c.positive("seabed.friction_velocity", b.friction_velocity, "m/s");
+        }
+
+        let sim = &self.simulation;
+        c.positive("simulation.duration", sim.duration, "s");
+        c.finite(
+            "simulation.output_interval",
+            sim.output_interval,
+            |v| v > 0.0 && (v <= sim.duration || !sim.duration.is_finite()),
+            &format!("a number > 0 and ≤ simulation.duration = {} (s)", sim.duration),
+        );
+        match &sim.integrator {
+            Integrator::DormandPrince { rtol, atol, max_step } => {
+                c.finite("simulation.rtol", *rtol, |v| v > 0.0 && v < 1.0, "a number in (0, 1)");
+                c.positive("simulation.atol", *atol, "m and m/s");
+                c.positive("simulation.max_step", *max_step, "s");
+            }
+            Integrator::Rk4 { time_step, courant } => {
+                if let Some(dt) = time_step {
+                    c.positive("simulation.time_step", *dt, "s");
+                }
+                c.finite(
+                    "simulation.courant",
+                    *courant,
+                    |v| v > 0.0 && v <= 1.0,
+                    "a number in (0, 1]",
+                );
+            }
+        }
+
+        if c.problems.is_empty() {
+            Ok(())
+        } else {
+            Err(c.problems)
+        }
+    }
+}
