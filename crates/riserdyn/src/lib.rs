@@ -10,9 +10,16 @@
 //! stream out through an [`output::Recorder`]. All quantities are SI.
 #![warn(missing_docs)]
 
+pub mod assembly;
 pub mod catenary;
+pub mod ends;
+pub mod environment;
+pub mod integrate;
+pub mod loads;
 pub mod model;
 pub mod output;
+pub mod simulation;
 pub mod vec2;
 
+pub use simulation::{RunFailure, RunReport, Simulation, SimulationError};
 pub use vec2::Vec2;

@@ -232,11 +232,21 @@ impl Checker {
     }
 
     fn positive(&mut self, key: &str, value: f64, unit: &str) {
-        self.finite(key, value, |v| v > 0.0, &format!("a finite number > 0 ({unit})"));
+        self.finite(
+            key,
+            value,
+            |v| v > 0.0,
+            &format!("a finite number > 0 ({unit})"),
+        );
     }
 
     fn non_negative(&mut self, key: &str, value: f64, unit: &str) {
-        self.finite(key, value, |v| v >= 0.0, &format!("a finite number ≥ 0 ({unit})"));
+        self.finite(
+            key,
+            value,
+            |v| v >= 0.0,
+            &format!("a finite number ≥ 0 ({unit})"),
+        );
     }
 
     fn point(&mut self, key: &str, p: Vec2) {
@@ -248,7 +258,12 @@ impl Checker {
     fn motion(&mut self, key: &str, m: &HarmonicMotion) {
         self.point(&format!("{key}.amplitude"), m.amplitude);
         self.positive(&format!("{key}.period"), m.period, "s");
-        self.finite(&format!("{key}.phase"), m.phase, |_| true, "a finite angle (rad)");
+        self.finite(
+            &format!("{key}.phase"),
+            m.phase,
+            |_| true,
+            "a finite angle (rad)",
+        );
         self.non_negative(&format!("{key}.ramp"), m.ramp, "s");
     }
 }
@@ -257,7 +272,9 @@ impl Case {
     /// Checks every parameter against its physical range and returns all problems found
     /// (empty when the case can run).
     pub fn validate(&self) -> Result<(), Vec<InvalidParameter>> {
-        let mut c = Checker { problems: Vec::new() };
+        let mut c = Checker {
+            problems: Vec::new(),
+        };
         let r = &self.riser;
         c.positive("riser.length", r.length, "m");
         if r.elements < 2 {
@@ -284,7 +301,11 @@ impl Case {
         );
         c.non_negative("riser.damping_ratio", r.damping_ratio, "-");
         c.non_negative("riser.drag_coefficient", r.drag_coefficient, "-");
-        c.non_negative("riser.added_mass_coefficient", r.added_mass_coefficient, "-");
+        c.non_negative(
+            "riser.added_mass_coefficient",
+            r.added_mass_coefficient,
+            "-",
+        );
 
         let e = &self.ends;
         c.point("ends.bottom", e.bottom);
@@ -356,7 +377,10 @@ impl Case {
                         c.fail(
                             key,
                             format!("[{}, {}]", p.x, p.y),
-                            format!("a point on or above the seabed at seabed.depth = {} m", b.depth),
+                            format!(
+                                "a point on or above the seabed at seabed.depth = {} m",
+                                b.depth
+                            ),
                         );
                     }
                 }
@@ -373,11 +397,23 @@ impl Case {
             "simulation.output_interval",
             sim.output_interval,
             |v| v > 0.0 && (v <= sim.duration || !sim.duration.is_finite()),
-            &format!("a number > 0 and ≤ simulation.duration = {} (s)", sim.duration),
+            &format!(
+                "a number > 0 and ≤ simulation.duration = {} (s)",
+                sim.duration
+            ),
         );
         match &sim.integrator {
-            Integrator::DormandPrince { rtol, atol, max_step } => {
-                c.finite("simulation.rtol", *rtol, |v| v > 0.0 && v < 1.0, "a number in (0, 1)");
+            Integrator::DormandPrince {
+                rtol,
+                atol,
+                max_step,
+            } => {
+                c.finite(
+                    "simulation.rtol",
+                    *rtol,
+                    |v| v > 0.0 && v < 1.0,
+                    "a number in (0, 1)",
+                );
                 c.positive("simulation.atol", *atol, "m and m/s");
                 c.positive("simulation.max_step", *max_step, "s");
             }

@@ -100,7 +100,10 @@ impl Recorder for MemoryRecorder {
 impl MemoryRecorder {
     /// Top effective tension history, N.
     pub fn top_tension(&self) -> Vec<f64> {
-        self.tension_effective.iter().map(|t| *t.last().unwrap()).collect()
+        self.tension_effective
+            .iter()
+            .map(|t| *t.last().unwrap())
+            .collect()
     }
 
     /// Bottom effective tension history, N.

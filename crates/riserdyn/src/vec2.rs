@@ -33,9 +33,10 @@ impl Vec2 {
         self.x * other.y - self.y * other.x
     }
 
-    /// Euclidean length.
+    /// Euclidean length. (`sqrt(x² + y²)` rather than `hypot`: the components here
+    /// never approach overflow, and `hypot` costs several times more in the force loop.)
     pub fn norm(self) -> f64 {
-        self.x.hypot(self.y)
+        (self.x * self.x + self.y * self.y).sqrt()
     }
 
     /// The vector turned by +90° (counter-clockwise): the left normal of a tangent.

@@ -1,0 +1,316 @@
+//! The discrete riser: N elements between N + 1 nodes, and the assembly of every load
+//! term into nodal forces and nodal 2×2 mass matrices (paper eqs. 1-9 and 22).
+//!
+//! Element j joins node j to node j + 1 (node 0 is the lower pin). Per element the
+//! assembly evaluates tangent, length, strain, pressures, wall and effective tension
+//! (eq. 11), axial damping (eq. 21); per interior node the bending moment (eq. 14), and
+//! per element the shear (eq. 19). Per node it adds the submerged weight (eq. 12), the
+//! Morison drag and inertia of each adjacent half element with that element's normal
+//! (eq. 13), and the seabed (eq. 23, Fig. 5). Distributed loads and masses use the
+//! unstretched length (mass and, with ν = 0.5, the wall's volume are conserved).
+
+use crate::environment::Environment;
+use crate::loads::axial::{effective_tension, external_pressure, strain, wall_tension};
+use crate::loads::bending::{bending_moment, shear_force, turning_angle};
+use crate::loads::contents::{inertial_mass_per_length, ContentsState};
+use crate::loads::damping::{damping_coefficient, damping_tension};
+use crate::loads::morison::{drag_per_length, inertia_per_length, normal_component};
+use crate::loads::seabed::{friction, normal_reaction};
+use crate::loads::weight::submerged_weight_per_length;
+use crate::model::{Case, Contents, Riser, Seabed};
+use crate::vec2::Vec2;
+
+/// A symmetric 2×2 matrix `[[xx, xy], [xy, yy]]` (a nodal mass matrix, kg).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Sym2 {
+    /// xx entry.
+    pub xx: f64,
+    /// xy (= yx) entry.
+    pub xy: f64,
+    /// yy entry.
+    pub yy: f64,
+}
+
+impl Sym2 {
+    /// Matrix-vector product.
+    pub fn mul(&self, v: Vec2) -> Vec2 {
+        Vec2::new(self.xx * v.x + self.xy * v.y, self.xy * v.x + self.yy * v.y)
+    }
+
+    /// Solves `self · a = f` for `a` (Cramer's rule; the mass matrix is positive definite).
+    pub fn solve(&self, f: Vec2) -> Vec2 {
+        let det = self.xx * self.yy - self.xy * self.xy;
+        Vec2::new(
+            (self.yy * f.x - self.xy * f.y) / det,
+            (self.xx * f.y - self.xy * f.x) / det,
+        )
+    }
+}
+
+/// Per-element and per-node constants of the discretised riser, and its environment.
+#[derive(Clone, Debug)]
+pub struct RiserSystem {
+    riser: Riser,
+    water_density: f64,
+    gravity: f64,
+    environment: Environment,
+    seabed: Option<Seabed>,
+    contents: Contents,
+    /// Unstretched element lengths L0, m.
+    unstretched: Vec<f64>,
+    /// Axial damping coefficient per element, N s/m.
+    damping: Vec<f64>,
+    /// Mean unstretched length of the two elements at each node (bending), m.
+    bending_length: Vec<f64>,
+    /// Nodal share of unstretched length, m.
+    tributary: Vec<f64>,
+    /// Nodal mass moving in every direction (pipe, and contents when they move with it), kg.
+    node_mass: Vec<f64>,
+    /// Submerged weight of the empty pipe per unit length, N/m.
+    weight_per_length: f64,
+}
+
+/// Scratch buffers and results of one force evaluation; sized once, reused every call.
+#[derive(Clone, Debug)]
+pub struct Workspace {
+    /// Element unit tangents.
+    pub tangent: Vec<Vec2>,
+    /// Element stretched lengths, m.
+    pub length: Vec<f64>,
+    /// Element wall tensions, N.
+    pub tension_wall: Vec<f64>,
+    /// Element effective tensions, N.
+    pub tension_effective: Vec<f64>,
+    /// Element contents state.
+    pub contents: Vec<ContentsState>,
+    /// Nodal bending moments, N m.
+    pub moment: Vec<f64>,
+    /// Total nodal forces, N.
+    pub force: Vec<Vec2>,
+    /// Nodal mass matrices, kg.
+    pub mass: Vec<Sym2>,
+}
+
+impl Workspace {
+    /// Buffers for a riser of `elements` elements.
+    pub fn new(elements: usize) -> Self {
+        let n = elements;
+        Self {
+            tangent: vec![Vec2::ZERO; n],
+            length: vec![0.0; n],
+            tension_wall: vec![0.0; n],
+            tension_effective: vec![0.0; n],
+            contents: vec![ContentsState::default(); n],
+            moment: vec![0.0; n + 1],
+            force: vec![Vec2::ZERO; n + 1],
+            mass: vec![Sym2::default(); n + 1],
+        }
+    }
+}
+
+impl RiserSystem {
+    /// Discretises the riser of `case` into equal elements.
+    pub fn new(case: &Case) -> Self {
+        let r = &case.riser;
+        let n = r.elements;
+        let l0 = r.element_length();
+        let unstretched = vec![l0; n];
+        let mass_per_length = r.mass_per_length + inertial_mass_per_length(&case.contents);
+        let damping = unstretched
+            .iter()
+            .map(|&l| {
+                damping_coefficient(r.damping_ratio, r.axial_stiffness, l, mass_per_length * l)
+            })
+            .collect();
+        let mut tributary = vec![0.0; n + 1];
+        for (j, &l) in unstretched.iter().enumerate() {
+            tributary[j] += 0.5 * l;
+            tributary[j + 1] += 0.5 * l;
+        }
+        let mut bending_length = vec![0.0; n + 1];
+        for m in 1..n {
+            bending_length[m] = 0.5 * (unstretched[m - 1] + unstretched[m]);
+        }
+        let node_mass = tributary.iter().map(|&l| mass_per_length * l).collect();
+        Self {
+            riser: r.clone(),
+            water_density: case.sea.density,
+            gravity: case.sea.gravity,
+            environment: Environment::new(case),
+            seabed: case.seabed.clone(),
+            contents: case.contents.clone(),
+            unstretched,
+            damping,
+            bending_length,
+            tributary,
+            node_mass,
+            weight_per_length: submerged_weight_per_length(
+                r.mass_per_length,
+                case.sea.density,
+                r.outer_area(),
+                case.sea.gravity,
+            ),
+        }
+    }
+
+    /// Number of elements N.
+    pub fn elements(&self) -> usize {
+        self.unstretched.len()
+    }
+
+    /// The riser's parameters.
+    pub fn riser(&self) -> &Riser {
+        &self.riser
+    }
+
+    /// Unstretched element lengths, m.
+    pub fn unstretched(&self) -> &[f64] {
+        &self.unstretched
+    }
+
+    /// Nodal mass moving in every direction, kg.
+    pub fn node_mass(&self) -> &[f64] {
+        &self.node_mass
+    }
+
+    /// Submerged weight per unit length of the pipe with its mean contents, N/m.
+    pub fn effective_weight_per_length(&self) -> f64 {
+        self.weight_per_length + crate::loads::contents::mean_weight_per_length(&self.contents)
+    }
+
+    /// The pressure and momentum terms' contents-independent part at elevation `y`:
+    /// p_e A_e, N.
+    pub fn external_pressure_force(&self, y: f64) -> f64 {
+        external_pressure(self.water_density, self.gravity, y) * self.riser.outer_area()
+    }
+
+    /// Largest circular frequency of the undamped system, rad/s, bounded above by
+    /// Gershgorin's theorem on M⁻¹K: per node the row sum of the axial springs
+    /// (2 Σ EA/L0), of the bending stencil (16 EJ/l³) and of the seabed spring, over the
+    /// node's smallest mass (added mass acts only normal to the pipe, so not axially).
+    pub fn max_frequency_bound(&self) -> f64 {
+        let r = &self.riser;
+        let n = self.elements();
+        let mut max_w2: f64 = 0.0;
+        for i in 1..n {
+            let (l_in, l_out) = (self.unstretched[i - 1], self.unstretched[i]);
+            let axial = 2.0 * r.axial_stiffness * (1.0 / l_in + 1.0 / l_out);
+            let l = self.bending_length[i];
+            let bending = 16.0 * r.bending_stiffness / (l * l * l);
+            let soil = self.seabed.as_ref().map_or(0.0, |b| {
+                b.normal_stiffness * r.outer_diameter * self.tributary[i]
+            });
+            max_w2 = max_w2.max((axial + bending + soil) / self.node_mass[i]);
+        }
+        max_w2.sqrt()
+    }
+
+    /// Evaluates every load at time `t` (s) for node positions `pos` (m) and velocities
+    /// `vel` (m/s), all N + 1 nodes, filling `ws` with element tensions, nodal moments,
+    /// the total nodal forces and the nodal mass matrices.
+    pub fn evaluate(&self, t: f64, pos: &[Vec2], vel: &[Vec2], ws: &mut Workspace) {
+        let r = &self.riser;
+        let n = self.elements();
+        let (a_e, a_i) = (r.outer_area(), r.inner_area());
+        ws.force.iter_mut().for_each(|f| *f = Vec2::ZERO);
+
+        // Elements: tangent, tension (eqs. 10-11) and axial damping (eq. 21).
+        for j in 0..n {
+            let d = pos[j + 1] - pos[j];
+            let length = d.norm();
+            let tangent = d * (1.0 / length);
+            let y_mid = 0.5 * (pos[j].y + pos[j + 1].y);
+            let contents = ContentsState::default();
+            let p = contents.pressure_terms(self.external_pressure_force(y_mid), a_i);
+            let wall = wall_tension(
+                r.axial_stiffness,
+                strain(length, self.unstretched[j]),
+                r.poisson_ratio,
+                p,
+            );
+            let effective = effective_tension(wall, p);
+            let rate = (vel[j + 1] - vel[j]).dot(tangent);
+            let axial = tangent * (effective + damping_tension(self.damping[j], rate));
+            ws.force[j] += axial;
+            ws.force[j + 1] -= axial;
+            ws.tangent[j] = tangent;
+            ws.length[j] = length;
+            ws.tension_wall[j] = wall;
+            ws.tension_effective[j] = effective;
+            ws.contents[j] = contents;
+        }
+
+        // Bending (eqs. 14-19): moments at interior nodes, zero at the pins.
+        ws.moment[0] = 0.0;
+        ws.moment[n] = 0.0;
+        if r.bending_stiffness > 0.0 {
+            for m in 1..n {
+                let phi = turning_angle(ws.tangent[m - 1], ws.tangent[m]);
+                ws.moment[m] = bending_moment(r.bending_stiffness, phi, self.bending_length[m]);
+            }
+            for j in 0..n {
+                let q = ws.tangent[j].perp()
+                    * shear_force(ws.moment[j], ws.moment[j + 1], ws.length[j]);
+                ws.force[j + 1] += q;
+                ws.force[j] -= q;
+            }
+        } else {
+            ws.moment.iter_mut().for_each(|m| *m = 0.0);
+        }
+
+        // Nodes: weight, Morison loads and added mass per adjacent half element, seabed.
+        let (rho, cd, ca, d_e) = (
+            self.water_density,
+            r.drag_coefficient,
+            r.added_mass_coefficient,
+            r.outer_diameter,
+        );
+        let added_mass_per_length = rho * ca * a_e;
+        for i in 0..=n {
+            let mut f = Vec2::new(0.0, -self.weight_per_length * self.tributary[i]);
+            let m = self.node_mass[i];
+            let mut mass = Sym2 {
+                xx: m,
+                xy: 0.0,
+                yy: m,
+            };
+            let (u_w, a_w) = self.environment.kinematics(pos[i], t);
+            let relative = u_w - vel[i];
+            let first = i.saturating_sub(1);
+            let last = i.min(n - 1);
+            for j in first..=last {
+                let half = 0.5 * self.unstretched[j];
+                let tj = ws.tangent[j];
+                let drag = drag_per_length(rho, cd, d_e, normal_component(relative, tj));
+                let inertia = inertia_per_length(rho, ca, a_e, normal_component(a_w, tj));
+                f += (drag + inertia) * half;
+                // Added mass on the normal acceleration, B = I − t tᵀ (eq. 7).
+                let ma = added_mass_per_length * half;
+                mass.xx += ma * (1.0 - tj.x * tj.x);
+                mass.xy -= ma * tj.x * tj.y;
+                mass.yy += ma * (1.0 - tj.y * tj.y);
+                f.y -= 0.5 * ws.contents[j].weight;
+            }
+            if let Some(b) = &self.seabed {
+                let penetration = -b.depth - pos[i].y;
+                let normal = normal_reaction(
+                    b.normal_stiffness,
+                    b.normal_damping,
+                    d_e,
+                    self.tributary[i],
+                    penetration,
+                    vel[i].y,
+                );
+                f.y += normal;
+                f.x += friction(
+                    b.friction_coefficient,
+                    normal,
+                    vel[i].x,
+                    b.friction_velocity,
+                );
+            }
+            ws.force[i] += f;
+            ws.mass[i] = mass;
+        }
+    }
+}

@@ -1,0 +1,228 @@
+//! Regular linear (Airy) waves: water particle velocity and acceleration.
+//!
+//! Deep water (the paper's eq. 13), with a = H/2, ω = 2π/T, θ = k x − ω t + φ:
+//!
+//! u_x = a ω e^{k y} cos θ,  u_y = a ω e^{k y} sin θ,  k = ω²/g  (L = g T²/(2π)),
+//!
+//! where a ω = (H/2)(g T/L) = π H / T as eq. 13 writes it. Finite depth d (Dean &
+//! Dalrymple, *Water Wave Mechanics for Engineers and Scientists*, 1991, ch. 4):
+//!
+//! u_x = a ω cosh k(y+d) / sinh kd · cos θ,  u_y = a ω sinh k(y+d) / sinh kd · sin θ,
+//! ω² = g k tanh kd.
+//!
+//! The accelerations are the local time derivatives (linear theory). The hyperbolic
+//! ratios are evaluated in exponential form, so any kd is safe.
+
+use crate::model::{WaveTheory, Waves};
+use crate::vec2::Vec2;
+
+/// A regular wave ready for evaluation.
+#[derive(Clone, Debug)]
+pub struct AiryWave {
+    /// Amplitude a = H/2, m.
+    amplitude: f64,
+    /// Circular frequency ω, rad/s.
+    omega: f64,
+    /// Wave number k, rad/m.
+    wavenumber: f64,
+    /// Phase φ, rad.
+    phase: f64,
+    /// Water depth for finite-depth kinematics (None: deep water), m.
+    depth: Option<f64>,
+    /// Build-up time, s.
+    ramp: f64,
+}
+
+/// Wave number of the finite-depth dispersion relation ω² = g k tanh(k d), solved by
+/// Newton's method from the deep-water value (converges monotonically from above
+/// since tanh ≤ 1).
+pub fn finite_depth_wavenumber(omega: f64, gravity: f64, depth: f64) -> f64 {
+    let k_deep = omega * omega / gravity;
+    // Start from the larger of the deep- and shallow-water values.
+    let mut k = k_deep.max(omega / (gravity * depth).sqrt());
+    for _ in 0..100 {
+        let th = (k * depth).tanh();
+        let f = gravity * k * th - omega * omega;
+        let df = gravity * th + gravity * k * depth * (1.0 - th * th);
+        let dk = f / df;
+        k -= dk;
+        if dk.abs() <= 1e-15 * k {
+            break;
+        }
+    }
+    k
+}
+
+/// Smooth build-up factor r(t) = (1 − cos(π t / T_r)) / 2 for t < T_r, 1 after, and
+/// its time derivative (1/s). Used for waves and for prescribed end motions.
+pub fn ramp_factor(t: f64, ramp: f64) -> (f64, f64, f64) {
+    if ramp <= 0.0 || t >= ramp {
+        (1.0, 0.0, 0.0)
+    } else if t <= 0.0 {
+        (0.0, 0.0, 0.0)
+    } else {
+        let w = std::f64::consts::PI / ramp;
+        (
+            0.5 * (1.0 - (w * t).cos()),
+            0.5 * w * (w * t).sin(),
+            0.5 * w * w * (w * t).cos(),
+        )
+    }
+}
+
+impl AiryWave {
+    /// Builds the wave of `waves` in water of density-independent gravity `gravity`
+    /// (m/s²) and depth `depth` (m, used by [`WaveTheory::Finite`]).
+    pub fn new(waves: &Waves, gravity: f64, depth: f64) -> Self {
+        let omega = 2.0 * std::f64::consts::PI / waves.period;
+        let (wavenumber, depth) = match waves.theory {
+            WaveTheory::Deep => (omega * omega / gravity, None),
+            WaveTheory::Finite => (finite_depth_wavenumber(omega, gravity, depth), Some(depth)),
+        };
+        Self {
+            amplitude: 0.5 * waves.height,
+            omega,
+            wavenumber,
+            phase: waves.phase,
+            depth,
+            ramp: waves.ramp,
+        }
+    }
+
+    /// Wave number k, rad/m.
+    pub fn wavenumber(&self) -> f64 {
+        self.wavenumber
+    }
+
+    /// Circular frequency ω, rad/s.
+    pub fn omega(&self) -> f64 {
+        self.omega
+    }
+
+    /// Water particle velocity (m/s) and acceleration (m/s²) at point `p` (m) and time
+    /// `t` (s).
+    pub fn kinematics(&self, p: Vec2, t: f64) -> (Vec2, Vec2) {
+        let k = self.wavenumber;
+        // Horizontal and vertical depth-decay factors.
+        let (fx, fy) = match self.depth {
+            None => {
+                let e = (k * p.y).exp();
+                (e, e)
+            }
+            Some(d) => {
+                // cosh k(y+d)/sinh kd and sinh k(y+d)/sinh kd in exponential form.
+                let e_up = (k * p.y).exp();
+                let e_dn = (-k * (p.y + 2.0 * d)).exp();
+                let den = 1.0 - (-2.0 * k * d).exp();
+                ((e_up + e_dn) / den, (e_up - e_dn) / den)
+            }
+        };
+        let (r, dr, _) = ramp_factor(t, self.ramp);
+        let theta = k * p.x - self.omega * t + self.phase;
+        let (s, c) = theta.sin_cos();
+        let aw = self.amplitude * self.omega;
+        let u = Vec2::new(aw * fx * c, aw * fy * s);
+        // ∂/∂t of cos θ is ω sin θ, of sin θ is −ω cos θ.
+        let a = Vec2::new(aw * self.omega * fx * s, -aw * self.omega * fy * c);
+        (u * r, a * r + u * dr)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn wave(theory: WaveTheory) -> AiryWave {
+        let w = Waves {
+            height: 6.0,
+            period: 10.0,
+            phase: 0.3,
+            theory,
+            ramp: 0.0,
+        };
+        AiryWave::new(&w, 9.81, 555.0)
+    }
+
+    #[test]
+    fn deep_water_matches_eq13() {
+        let w = wave(WaveTheory::Deep);
+        let (h, t_p, g) = (6.0, 10.0, 9.81);
+        let l = g * t_p * t_p / (2.0 * std::f64::consts::PI);
+        let p = Vec2::new(123.0, -17.0);
+        let t = 4.2;
+        let arg = 2.0 * std::f64::consts::PI * (p.x / l - t / t_p) + 0.3;
+        let amp = h / 2.0 * g * t_p / l * (2.0 * std::f64::consts::PI * p.y / l).exp();
+        let (u, _) = w.kinematics(p, t);
+        assert!((u.x - amp * arg.cos()).abs() < 1e-12);
+        assert!((u.y - amp * arg.sin()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn acceleration_is_time_derivative_of_velocity() {
+        for theory in [WaveTheory::Deep, WaveTheory::Finite] {
+            let w = wave(theory);
+            let p = Vec2::new(50.0, -30.0);
+            let (t, dt) = (3.0, 1e-5);
+            let (_, a) = w.kinematics(p, t);
+            let (u1, _) = w.kinematics(p, t + dt);
+            let (u0, _) = w.kinematics(p, t - dt);
+            let fd = (u1 - u0) * (0.5 / dt);
+            assert!((fd - a).norm() < 1e-8, "{theory:?}: {fd:?} vs {a:?}");
+        }
+    }
+
+    #[test]
+    fn kinematics_are_divergence_free_and_irrotational() {
+        // Linear potential flow: du/dx + dv/dy = 0 and dv/dx − du/dy = 0.
+        for theory in [WaveTheory::Deep, WaveTheory::Finite] {
+            let w = wave(theory);
+            let (p, t, h) = (Vec2::new(10.0, -40.0), 1.3, 1e-4);
+            let d = |dx: f64, dy: f64| w.kinematics(p + Vec2::new(dx, dy), t).0;
+            let dudx = (d(h, 0.0) - d(-h, 0.0)) * (0.5 / h);
+            let dudy = (d(0.0, h) - d(0.0, -h)) * (0.5 / h);
+            assert!((dudx.x + dudy.y).abs() < 1e-9, "{theory:?} divergence");
+            assert!((dudx.y - dudy.x).abs() < 1e-9, "{theory:?} vorticity");
+        }
+    }
+
+    #[test]
+    fn finite_depth_dispersion_and_limits() {
+        let (g, omega) = (9.81, 2.0 * std::f64::consts::PI / 10.0);
+        let k = finite_depth_wavenumber(omega, g, 20.0);
+        assert!((g * k * (k * 20.0).tanh() - omega * omega).abs() < 1e-12);
+        // Deep: tends to ω²/g; shallow: tends to ω/sqrt(g d).
+        let kd = finite_depth_wavenumber(omega, g, 5000.0);
+        assert!((kd / (omega * omega / g) - 1.0).abs() < 1e-12);
+        let ks = finite_depth_wavenumber(omega, g, 0.05);
+        // tanh(kd) = kd (1 − (kd)²/3 + …): at kd ≈ 0.045 the relative gap is ≈ 3.4e-4.
+        assert!((ks / (omega / (g * 0.05).sqrt()) - 1.0).abs() < 1e-3);
+        // Vertical velocity vanishes at the bed in finite depth.
+        let w = Waves {
+            height: 2.0,
+            period: 10.0,
+            phase: 0.0,
+            theory: WaveTheory::Finite,
+            ramp: 0.0,
+        };
+        let w = AiryWave::new(&w, g, 20.0);
+        let (u, _) = w.kinematics(Vec2::new(3.0, -20.0), 0.7);
+        assert!(u.y.abs() < 1e-12);
+    }
+
+    #[test]
+    fn ramp_is_smooth() {
+        assert_eq!(ramp_factor(0.0, 10.0).0, 0.0);
+        assert_eq!(ramp_factor(10.0, 10.0).0, 1.0);
+        let (r, dr, ddr) = ramp_factor(2.5, 10.0);
+        let h = 1e-6;
+        assert!(
+            ((ramp_factor(2.5 + h, 10.0).0 - ramp_factor(2.5 - h, 10.0).0) / (2.0 * h) - dr).abs()
+                < 1e-8
+        );
+        assert!(
+            ((ramp_factor(2.5 + h, 10.0).1 - ramp_factor(2.5 - h, 10.0).1) / (2.0 * h) - ddr).abs()
+                < 1e-6
+        );
+        assert!(r > 0.0 && r < 1.0);
+    }
+}

@@ -1,0 +1,137 @@
+//! Time integrators for first-order systems y' = f(t, y), behind one interface.
+//!
+//! * [`dormand_prince::DormandPrince`]: adaptive explicit Runge–Kutta 5(4) with an
+//!   embedded error estimate and PI step control (Dormand & Prince 1980; Hairer,
+//!   Nørsett & Wanner, *Solving ODEs I*, 2nd ed., 1993, II.4-5).
+//! * [`rk4::Rk4`]: the classical fixed-step Runge–Kutta 4.
+//!
+//! Both advance exactly to each requested output time (no interpolation), count
+//! steps, rejected steps and right-hand-side evaluations, and stop with an
+//! [`IntegrationError`] naming the time and the state component when the solution
+//! stops being finite or the step size collapses.
+
+pub mod dormand_prince;
+pub mod rk4;
+
+/// A first-order system y' = f(t, y). `rhs` must be a pure function of `(t, y)`:
+/// integrators call it at trial states that may be rejected.
+pub trait OdeSystem {
+    /// Dimension of y.
+    fn dim(&self) -> usize;
+    /// Writes f(t, y) into `dy`.
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]);
+}
+
+/// Work counters of an integration.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Statistics {
+    /// Accepted steps.
+    pub steps: u64,
+    /// Rejected steps (adaptive methods).
+    pub rejected_steps: u64,
+    /// Evaluations of the right-hand side (force evaluations).
+    pub force_evaluations: u64,
+}
+
+/// Why an integration stopped.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum IntegrationError {
+    /// The state became infinite or NaN.
+    #[error("the solution became non-finite at t = {time} s (state component {index})")]
+    NonFinite {
+        /// Time of the last finite state, s.
+        time: f64,
+        /// First non-finite component.
+        index: usize,
+    },
+    /// The adaptive step size fell below its floor.
+    #[error("the step size collapsed to {step:e} s at t = {time} s (largest error in state component {index})")]
+    StepSizeTooSmall {
+        /// Time reached, s.
+        time: f64,
+        /// The rejected step, s.
+        step: f64,
+        /// Component with the largest error estimate.
+        index: usize,
+    },
+}
+
+impl IntegrationError {
+    /// The state component the error points at.
+    pub fn index(&self) -> usize {
+        match self {
+            Self::NonFinite { index, .. } | Self::StepSizeTooSmall { index, .. } => *index,
+        }
+    }
+
+    /// The simulated time reached, s.
+    pub fn time(&self) -> f64 {
+        match self {
+            Self::NonFinite { time, .. } | Self::StepSizeTooSmall { time, .. } => *time,
+        }
+    }
+}
+
+/// An integrator holding the current time and state.
+pub trait Integrator {
+    /// Current time, s.
+    fn time(&self) -> f64;
+    /// Current state.
+    fn state(&self) -> &[f64];
+    /// Advances to exactly `t_end` (≥ the current time).
+    fn advance_to(&mut self, sys: &mut dyn OdeSystem, t_end: f64) -> Result<(), IntegrationError>;
+    /// Work done so far.
+    fn statistics(&self) -> Statistics;
+}
+
+/// Index of the first non-finite entry of `y`, if any.
+pub(crate) fn first_non_finite(y: &[f64]) -> Option<usize> {
+    y.iter().position(|v| !v.is_finite())
+}
+
+/// `out = y + h Σ_s a_s k_s` over the stages given.
+pub(crate) fn stage_sum(out: &mut [f64], y: &[f64], h: f64, terms: &[(f64, &[f64])]) {
+    out.copy_from_slice(y);
+    for &(a, k) in terms {
+        if a != 0.0 {
+            let ha = h * a;
+            for (o, &ki) in out.iter_mut().zip(k) {
+                *o += ha * ki;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod test_systems {
+    use super::OdeSystem;
+
+    /// Undamped harmonic oscillator x'' = −ω² x, y = (x, v).
+    pub struct Oscillator {
+        pub omega: f64,
+    }
+
+    impl OdeSystem for Oscillator {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = y[1];
+            dy[1] = -self.omega * self.omega * y[0];
+        }
+    }
+
+    /// y' = λ y, which blows up for large positive λ.
+    pub struct Exponential {
+        pub lambda: f64,
+    }
+
+    impl OdeSystem for Exponential {
+        fn dim(&self) -> usize {
+            1
+        }
+        fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = self.lambda * y[0];
+        }
+    }
+}

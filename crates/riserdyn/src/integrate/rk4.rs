@@ -1,0 +1,125 @@
+//! The classical fixed-step Runge–Kutta method of order 4 (Kutta 1901; Hairer, Nørsett
+//! & Wanner 1993, II.1). Its stability region reaches |h λ| ≈ 2.8 on the imaginary axis
+//! and on the negative real axis; the caller chooses h from the system's highest
+//! frequency.
+
+use super::{first_non_finite, stage_sum, IntegrationError, Integrator, OdeSystem, Statistics};
+
+/// Fixed-step RK4. Each interval up to a requested time is split into the fewest equal
+/// steps no longer than the nominal step, so output times are hit exactly.
+#[derive(Clone, Debug)]
+pub struct Rk4 {
+    t: f64,
+    y: Vec<f64>,
+    step: f64,
+    k: [Vec<f64>; 4],
+    tmp: Vec<f64>,
+    stats: Statistics,
+}
+
+impl Rk4 {
+    /// Starts at time `t0` (s) from state `y0` with nominal step `step` (s).
+    pub fn new(t0: f64, y0: Vec<f64>, step: f64) -> Self {
+        let n = y0.len();
+        Self {
+            t: t0,
+            y: y0,
+            step,
+            k: std::array::from_fn(|_| vec![0.0; n]),
+            tmp: vec![0.0; n],
+            stats: Statistics::default(),
+        }
+    }
+
+    /// Nominal step, s.
+    pub fn step(&self) -> f64 {
+        self.step
+    }
+}
+
+impl Integrator for Rk4 {
+    fn time(&self) -> f64 {
+        self.t
+    }
+
+    fn state(&self) -> &[f64] {
+        &self.y
+    }
+
+    fn advance_to(&mut self, sys: &mut dyn OdeSystem, t_end: f64) -> Result<(), IntegrationError> {
+        let span = t_end - self.t;
+        if span <= 0.0 {
+            return Ok(());
+        }
+        let steps = (span / self.step * (1.0 - 1e-12)).ceil().max(1.0) as u64;
+        let h = span / steps as f64;
+        let t0 = self.t;
+        for i in 0..steps {
+            let t = t0 + i as f64 * h;
+            let [k1, k2, k3, k4] = &mut self.k;
+            sys.rhs(t, &self.y, k1);
+            stage_sum(&mut self.tmp, &self.y, h, &[(0.5, k1)]);
+            sys.rhs(t + 0.5 * h, &self.tmp, k2);
+            stage_sum(&mut self.tmp, &self.y, h, &[(0.5, k2)]);
+            sys.rhs(t + 0.5 * h, &self.tmp, k3);
+            stage_sum(&mut self.tmp, &self.y, h, &[(1.0, k3)]);
+            sys.rhs(t + h, &self.tmp, k4);
+            self.stats.force_evaluations += 4;
+            for (j, yj) in self.y.iter_mut().enumerate() {
+                *yj += h / 6.0 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j]);
+            }
+            if let Some(index) = first_non_finite(&self.y) {
+                return Err(IntegrationError::NonFinite { time: t, index });
+            }
+            self.stats.steps += 1;
+            self.t = if i + 1 == steps { t_end } else { t + h };
+        }
+        Ok(())
+    }
+
+    fn statistics(&self) -> Statistics {
+        self.stats
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::integrate::test_systems::{Exponential, Oscillator};
+
+    #[test]
+    fn fourth_order_convergence() {
+        let err = |h: f64| {
+            let mut sys = Oscillator { omega: 1.0 };
+            let mut rk = Rk4::new(0.0, vec![1.0, 0.0], h);
+            rk.advance_to(&mut sys, 10.0).unwrap();
+            (rk.state()[0] - 10f64.cos()).abs()
+        };
+        let ratio = err(0.05) / err(0.025);
+        assert!((ratio.log2() - 4.0).abs() < 0.1, "order {}", ratio.log2());
+    }
+
+    #[test]
+    fn hits_output_times_exactly() {
+        let mut sys = Oscillator { omega: 1.0 };
+        let mut rk = Rk4::new(0.0, vec![1.0, 0.0], 0.03);
+        for i in 1..=7 {
+            let t = 0.1 * i as f64;
+            rk.advance_to(&mut sys, t).unwrap();
+            assert_eq!(rk.time(), t);
+        }
+        assert_eq!(rk.statistics().steps, 7 * 4);
+    }
+
+    #[test]
+    fn blow_up_is_reported() {
+        let mut sys = Exponential { lambda: 1.0e3 };
+        let mut rk = Rk4::new(0.0, vec![1.0], 0.01);
+        let e = rk.advance_to(&mut sys, 100.0).unwrap_err();
+        assert!(
+            matches!(e, IntegrationError::NonFinite { index: 0, .. }),
+            "{e:?}"
+        );
+        assert!(e.time() > 0.0 && e.time() < 100.0);
+    }
+}

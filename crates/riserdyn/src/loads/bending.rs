@@ -1,0 +1,44 @@
+//! Bending moment and shear from the discrete curvature (paper eqs. 14-19; Ghadimi 1988).
+//!
+//! At an interior node the riser turns by the angle φ between the tangents of its two
+//! elements (positive counter-clockwise). The moment is M = EJ φ / l, l the mean
+//! unstretched length of the two elements. The paper's chord form
+//! R = 2 |t_k − t_i| / (L_k + L_i) = 2 sin(φ/2) / l differs from φ / l by a relative
+//! φ²/24 (below 1e-4 on the paper's riser) and by the elements' strain; we use φ / l0
+//! because then the shear forces below are exactly the gradient of the discrete bending
+//! energy Σ ½ EJ φ² / l, so bending conserves energy (see docs/model.md).
+//!
+//! The shear on an element is Q = (M_end − M_start)/L (eq. 19), applied along the
+//! element's left normal: +Q n on its end node and −Q n on its start node.
+
+use crate::vec2::Vec2;
+
+/// Signed turning angle φ (rad) from unit tangent `incoming` to unit tangent `outgoing`.
+pub fn turning_angle(incoming: Vec2, outgoing: Vec2) -> f64 {
+    incoming.cross(outgoing).atan2(incoming.dot(outgoing))
+}
+
+/// Bending moment M = EJ φ / l, N m (eq. 14), with bending stiffness EJ (N m²), turning
+/// angle φ (rad) and mean unstretched length l of the two elements (m).
+pub fn bending_moment(bending_stiffness: f64, angle: f64, mean_length: f64) -> f64 {
+    bending_stiffness * angle / mean_length
+}
+
+/// Shear force Q = (M_end − M_start) / L, N (eq. 19), of an element of stretched length
+/// L (m) whose end nodes carry moments `m_start`, `m_end` (N m).
+pub fn shear_force(m_start: f64, m_end: f64, length: f64) -> f64 {
+    (m_end - m_start) / length
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn angle_sign_and_size() {
+        let a = turning_angle(Vec2::new(1.0, 0.0), Vec2::new(0.0, 1.0));
+        assert!((a - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+        let t = Vec2::new(0.8, -0.6);
+        assert!(turning_angle(Vec2::new(1.0, 0.0), t) < 0.0);
+    }
+}

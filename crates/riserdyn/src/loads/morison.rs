@@ -1,0 +1,52 @@
+//! Morison loads normal to an element: drag and fluid inertia (paper eq. 13 and text;
+//! Morison et al. 1950). The tangential components are neglected, as in the paper.
+
+use crate::vec2::Vec2;
+
+/// Component of `v` normal to the unit tangent `t`: v − (v·t) t (paper eq. 4).
+pub fn normal_component(v: Vec2, t: Vec2) -> Vec2 {
+    v - t * v.dot(t)
+}
+
+/// Normal drag per unit length, N/m: ½ ρ_w C_d D_e |u_n| u_n, with `relative_normal`
+/// the normal velocity of the water relative to the pipe (m/s).
+pub fn drag_per_length(
+    water_density: f64,
+    drag_coefficient: f64,
+    diameter: f64,
+    relative_normal: Vec2,
+) -> Vec2 {
+    relative_normal * (0.5 * water_density * drag_coefficient * diameter * relative_normal.norm())
+}
+
+/// Normal fluid inertia per unit length, N/m: ρ_w C_m A_e a_n with C_m = 1 + C_a
+/// (Froude–Krylov plus added mass of the water's own acceleration), `water_normal` the
+/// water acceleration normal to the pipe (m/s²). The added mass of the pipe's own
+/// acceleration is in the nodal mass matrix (eqs. 5-7).
+pub fn inertia_per_length(
+    water_density: f64,
+    added_mass_coefficient: f64,
+    outer_area: f64,
+    water_normal: Vec2,
+) -> Vec2 {
+    water_normal * (water_density * (1.0 + added_mass_coefficient) * outer_area)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn drag_is_normal_and_quadratic() {
+        let t = Vec2::new(0.6, 0.8);
+        let u = Vec2::new(1.0, 0.0);
+        let un = normal_component(u, t);
+        assert!(un.dot(t).abs() < 1e-15);
+        let f1 = drag_per_length(1024.0, 1.0, 0.4, un);
+        let f2 = drag_per_length(1024.0, 1.0, 0.4, un * 2.0);
+        assert!((f2.norm() / f1.norm() - 4.0).abs() < 1e-12);
+        // Crossflow on a vertical pipe: ½ ρ Cd D u².
+        let f = drag_per_length(1024.0, 1.2, 0.4, normal_component(u, Vec2::new(0.0, 1.0)));
+        assert!((f.x - 0.5 * 1024.0 * 1.2 * 0.4).abs() < 1e-9 && f.y == 0.0);
+    }
+}

@@ -1,0 +1,27 @@
+//! Submerged weight (paper eq. 12).
+
+/// Submerged weight per unit length of the empty pipe, N/m (positive downwards):
+/// (m_s − ρ_w A_e) g, with structural mass per length `mass_per_length` (kg/m), water
+/// density `water_density` (kg/m³), outer area `outer_area` (m²). Eq. 12: the buoyancy
+/// is that of the whole outer volume, consistent with the effective tension of eq. 11.
+pub fn submerged_weight_per_length(
+    mass_per_length: f64,
+    water_density: f64,
+    outer_area: f64,
+    gravity: f64,
+) -> f64 {
+    (mass_per_length - water_density * outer_area) * gravity
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paper_riser_weight() {
+        // MODEL-NOTES section 4: 381.4 N/m for the empty riser.
+        let a = std::f64::consts::PI * 0.396_f64.powi(2) / 4.0;
+        let w = submerged_weight_per_length(165.0, 1024.0, a, 9.81);
+        assert!((w - 381.4).abs() < 0.05, "{w}");
+    }
+}

@@ -1,0 +1,363 @@
+//! The time loop: initial shape, equations of motion of the free nodes, integration to
+//! each output time, and the samples handed to a [`Recorder`].
+//!
+//! The state is the displacement of each free node from its initial position and its
+//! velocity, `y = [u_1, …, u_{N−1}, v_1, …, v_{N−1}]` (x and y interleaved): integrating
+//! displacements rather than positions makes the relative tolerance act on the motion
+//! (metres) rather than on the coordinates (kilometres). The pins follow their
+//! prescribed paths; each node obeys M_i a_i = F_i with its 2×2 mass matrix (eq. 9).
+
+use crate::assembly::{RiserSystem, Workspace};
+use crate::catenary::{Catenary, CatenaryError, CatenaryProblem};
+use crate::ends::{PinPath, PinState};
+use crate::integrate::dormand_prince::DormandPrince;
+use crate::integrate::rk4::Rk4;
+use crate::integrate::{IntegrationError, Integrator, OdeSystem, Statistics};
+use crate::loads::axial::{strain_for_effective_tension, PressureTerms};
+use crate::model::{Case, Integrator as IntegratorChoice};
+use crate::output::{RecordError, Recorder, Sample};
+use crate::vec2::Vec2;
+
+/// Stability limit of classical RK4 on the imaginary axis, |h λ| ≤ 2√2.
+pub const RK4_STABILITY: f64 = 2.0 * std::f64::consts::SQRT_2;
+
+/// Why a simulation could not start or did not finish.
+#[derive(Debug, thiserror::Error)]
+pub enum SimulationError {
+    /// The case failed validation.
+    #[error("invalid case: {}", .0.iter().map(|p| p.to_string()).collect::<Vec<_>>().join("; "))]
+    Invalid(Vec<crate::model::InvalidParameter>),
+    /// No initial catenary through the pins.
+    #[error("no initial shape: {0}")]
+    InitialShape(#[from] CatenaryError),
+    /// The solution diverged.
+    #[error("the simulation diverged at t = {time:.6} s near node {node} of {nodes}: {detail}")]
+    Diverged {
+        /// Simulated time reached, s.
+        time: f64,
+        /// Node where it shows (0 = lower pin).
+        node: usize,
+        /// Number of nodes.
+        nodes: usize,
+        /// What happened.
+        detail: String,
+    },
+    /// The recorder failed (e.g. a full disk).
+    #[error("writing results failed: {0}")]
+    Recorder(RecordError),
+}
+
+/// What a run did.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RunReport {
+    /// Integrator work counters.
+    pub statistics: Statistics,
+    /// Samples recorded.
+    pub outputs: usize,
+    /// Simulated time reached, s.
+    pub end_time: f64,
+    /// Nominal step of the fixed-step integrator, s (None for adaptive).
+    pub time_step: Option<f64>,
+}
+
+/// A run that stopped early: the error, and what was done until then (the recorder has
+/// every sample up to the error).
+#[derive(Debug, thiserror::Error)]
+#[error("{error}")]
+pub struct RunFailure {
+    /// The cause.
+    pub error: SimulationError,
+    /// Work done and samples recorded before it.
+    pub report: RunReport,
+}
+
+/// A case ready to run: discretised riser, pins and initial shape.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    case: Case,
+    system: RiserSystem,
+    pins: [PinPath; 2],
+    initial: Vec<Vec2>,
+    catenary: Catenary,
+}
+
+/// The equations of motion of the free nodes as a first-order system.
+struct RiserOde<'a> {
+    system: &'a RiserSystem,
+    pins: &'a [PinPath; 2],
+    initial: &'a [Vec2],
+    ws: Workspace,
+    pos: Vec<Vec2>,
+    vel: Vec<Vec2>,
+    pin_states: [PinState; 2],
+    /// Per-element contents fields for output: p_i (Pa), ρ (kg/m³), U (m/s).
+    contents_fields: [Vec<f64>; 3],
+}
+
+impl RiserOde<'_> {
+    /// Sets node positions and velocities from the state and the pins' paths, and
+    /// evaluates all loads.
+    fn evaluate(&mut self, t: f64, y: &[f64]) {
+        let n = self.system.elements();
+        let half = 2 * (n - 1);
+        self.pin_states = [self.pins[0].at(t), self.pins[1].at(t)];
+        self.pos[0] = self.pin_states[0].position;
+        self.vel[0] = self.pin_states[0].velocity;
+        self.pos[n] = self.pin_states[1].position;
+        self.vel[n] = self.pin_states[1].velocity;
+        for i in 1..n {
+            let k = 2 * (i - 1);
+            self.pos[i] = self.initial[i] + Vec2::new(y[k], y[k + 1]);
+            self.vel[i] = Vec2::new(y[half + k], y[half + k + 1]);
+        }
+        self.system.evaluate(t, &self.pos, &self.vel, &mut self.ws);
+    }
+
+    /// Force of each pin on the riser, N: what keeps the end node on its path,
+    /// R = M a_pin − F (F every other load on that node).
+    fn reactions(&self) -> [Vec2; 2] {
+        let n = self.system.elements();
+        [(0, 0), (1, n)]
+            .map(|(p, i)| self.ws.mass[i].mul(self.pin_states[p].acceleration) - self.ws.force[i])
+    }
+
+    fn sample(&mut self, t: f64) -> Sample<'_> {
+        let [bottom_reaction, top_reaction] = self.reactions();
+        let [pressure, density, velocity] = &mut self.contents_fields;
+        for (j, c) in self.ws.contents.iter().enumerate() {
+            (pressure[j], density[j], velocity[j]) = (c.pressure, c.density, c.velocity);
+        }
+        Sample {
+            time: t,
+            positions: &self.pos,
+            velocities: &self.vel,
+            tension_effective: &self.ws.tension_effective,
+            tension_wall: &self.ws.tension_wall,
+            bending_moment: &self.ws.moment,
+            internal_pressure: &self.contents_fields[0],
+            contents_density: &self.contents_fields[1],
+            contents_velocity: &self.contents_fields[2],
+            bottom_reaction,
+            top_reaction,
+        }
+    }
+}
+
+impl OdeSystem for RiserOde<'_> {
+    fn dim(&self) -> usize {
+        4 * (self.system.elements() - 1)
+    }
+
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.evaluate(t, y);
+        let half = y.len() / 2;
+        dy[..half].copy_from_slice(&y[half..]);
+        for i in 1..self.system.elements() {
+            let a = self.ws.mass[i].solve(self.ws.force[i]);
+            let k = half + 2 * (i - 1);
+            dy[k] = a.x;
+            dy[k + 1] = a.y;
+        }
+    }
+}
+
+/// Output times k Δ up to the duration, plus the duration itself when it is not a
+/// multiple of Δ.
+pub fn output_times(duration: f64, interval: f64) -> Vec<f64> {
+    let count = (duration / interval * (1.0 + 1e-12)).floor() as usize;
+    let mut times: Vec<f64> = (0..=count).map(|k| k as f64 * interval).collect();
+    if duration - times[count] > 1e-9 * interval {
+        times.push(duration);
+    }
+    times
+}
+
+impl Simulation {
+    /// Validates the case, discretises the riser and computes its initial shape: the
+    /// elastic catenary through the pins' positions at t = 0 with the effective weight
+    /// and the strain law the model uses (MODEL-NOTES 2.0), with a laid part where it
+    /// would dip below the seabed.
+    pub fn new(case: &Case) -> Result<Self, SimulationError> {
+        case.validate().map_err(SimulationError::Invalid)?;
+        let system = RiserSystem::new(case);
+        let pins = [
+            PinPath {
+                mean: case.ends.bottom,
+                motion: case.ends.bottom_motion.clone(),
+            },
+            PinPath {
+                mean: case.ends.top,
+                motion: case.ends.top_motion.clone(),
+            },
+        ];
+        let r = &case.riser;
+        let strain = |_s: f64, y: f64, t_eff: f64| {
+            let p = PressureTerms {
+                external: system.external_pressure_force(y),
+                ..PressureTerms::default()
+            };
+            strain_for_effective_tension(r.axial_stiffness, r.poisson_ratio, t_eff, p)
+        };
+        let catenary = Catenary::solve(&CatenaryProblem {
+            length: r.length,
+            bottom: pins[0].at(0.0).position,
+            top: pins[1].at(0.0).position,
+            weight: system.effective_weight_per_length(),
+            seabed: case.seabed.as_ref().map(|b| -b.depth),
+            strain: &strain,
+        })?;
+        let initial = catenary.nodes(r.elements);
+        Ok(Self {
+            case: case.clone(),
+            system,
+            pins,
+            initial,
+            catenary,
+        })
+    }
+
+    /// The case being run.
+    pub fn case(&self) -> &Case {
+        &self.case
+    }
+
+    /// The discretised riser.
+    pub fn system(&self) -> &RiserSystem {
+        &self.system
+    }
+
+    /// The initial catenary.
+    pub fn catenary(&self) -> &Catenary {
+        &self.catenary
+    }
+
+    /// Initial node positions, m.
+    pub fn initial_positions(&self) -> &[Vec2] {
+        &self.initial
+    }
+
+    /// Unstretched arc length of each node from the lower pin, m.
+    pub fn arc_lengths(&self) -> Vec<f64> {
+        let l0 = self.case.riser.element_length();
+        (0..=self.case.riser.elements)
+            .map(|i| i as f64 * l0)
+            .collect()
+    }
+
+    /// The output times, s.
+    pub fn output_times(&self) -> Vec<f64> {
+        output_times(
+            self.case.simulation.duration,
+            self.case.simulation.output_interval,
+        )
+    }
+
+    /// Nominal step of the fixed-step integrator: the case's, or `courant` times the
+    /// stability limit 2√2 / ω_max of RK4 with ω_max bounded by
+    /// [`RiserSystem::max_frequency_bound`], s.
+    pub fn fixed_time_step(&self) -> Option<f64> {
+        match self.case.simulation.integrator {
+            IntegratorChoice::Rk4 { time_step, courant } => Some(
+                time_step.unwrap_or(courant * RK4_STABILITY / self.system.max_frequency_bound()),
+            ),
+            IntegratorChoice::DormandPrince { .. } => None,
+        }
+    }
+
+    /// Runs the simulation, streaming every output sample (the first at t = 0) to
+    /// `recorder`. On divergence the recorder keeps every sample computed before it.
+    pub fn run(&self, recorder: &mut dyn Recorder) -> Result<RunReport, RunFailure> {
+        let n = self.system.elements();
+        let mut ode = RiserOde {
+            system: &self.system,
+            pins: &self.pins,
+            initial: &self.initial,
+            ws: Workspace::new(n),
+            pos: vec![Vec2::ZERO; n + 1],
+            vel: vec![Vec2::ZERO; n + 1],
+            pin_states: [PinState::default(); 2],
+            contents_fields: std::array::from_fn(|_| vec![0.0; n]),
+        };
+        let y0 = vec![0.0; ode.dim()];
+        let time_step = self.fixed_time_step();
+        let mut integrator: Box<dyn Integrator> = match self.case.simulation.integrator {
+            IntegratorChoice::DormandPrince {
+                rtol,
+                atol,
+                max_step,
+            } => {
+                let first = (0.1 / self.system.max_frequency_bound()).min(max_step);
+                Box::new(DormandPrince::new(0.0, y0, rtol, atol, max_step, first))
+            }
+            IntegratorChoice::Rk4 { .. } => {
+                Box::new(Rk4::new(0.0, y0, time_step.expect("rk4 step")))
+            }
+        };
+        let mut report = RunReport {
+            time_step,
+            ..RunReport::default()
+        };
+        let fail = |error, report: &RunReport, integrator: &dyn Integrator| RunFailure {
+            error,
+            report: RunReport {
+                statistics: integrator.statistics(),
+                ..*report
+            },
+        };
+        for t in self.output_times() {
+            if let Err(e) = integrator.advance_to(&mut ode, t) {
+                let error = self.diverged(&e);
+                return Err(fail(error, &report, integrator.as_ref()));
+            }
+            ode.evaluate(t, integrator.state());
+            if let Err(e) = recorder.record(&ode.sample(t)) {
+                return Err(fail(
+                    SimulationError::Recorder(e),
+                    &report,
+                    integrator.as_ref(),
+                ));
+            }
+            report.outputs += 1;
+            report.end_time = t;
+            if let Some(error) = self.runaway(&ode, t) {
+                return Err(fail(error, &report, integrator.as_ref()));
+            }
+        }
+        report.statistics = integrator.statistics();
+        Ok(report)
+    }
+
+    fn diverged(&self, e: &IntegrationError) -> SimulationError {
+        let n = self.system.elements();
+        let half = 2 * (n - 1);
+        SimulationError::Diverged {
+            time: e.time(),
+            node: (e.index() % half) / 2 + 1,
+            nodes: n + 1,
+            detail: e.to_string(),
+        }
+    }
+
+    /// Detects a finite but unphysical state at an output time: an element stretched to
+    /// more than twice its length or collapsed below 1 % of it.
+    fn runaway(&self, ode: &RiserOde<'_>, t: f64) -> Option<SimulationError> {
+        let l0 = self.system.unstretched();
+        let j = ode
+            .ws
+            .length
+            .iter()
+            .zip(l0)
+            .position(|(&l, &l0)| !(0.01 * l0..=2.0 * l0).contains(&l))?;
+        Some(SimulationError::Diverged {
+            time: t,
+            node: j,
+            nodes: self.system.elements() + 1,
+            detail: format!(
+                "element {j} (nodes {j}-{}) has length {:.4} m against {:.4} m unstretched",
+                j + 1,
+                ode.ws.length[j],
+                l0[j]
+            ),
+        })
+    }
+}

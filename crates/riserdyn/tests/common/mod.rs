@@ -1,0 +1,70 @@
+//! Shared test cases.
+#![allow(dead_code)]
+
+use riserdyn::model::*;
+use riserdyn::Vec2;
+
+/// The paper's riser (Table 1), empty, in the paper's wave, 400 s (MODEL-NOTES 1 and 4).
+pub fn paper_case() -> Case {
+    Case {
+        name: "paper".into(),
+        riser: Riser {
+            length: 1400.0,
+            elements: 80,
+            outer_diameter: 0.396,
+            inner_diameter: 0.305,
+            mass_per_length: 165.0,
+            axial_stiffness: 5e8,
+            bending_stiffness: 1.208e5,
+            poisson_ratio: 0.5,
+            damping_ratio: 0.2,
+            drag_coefficient: 1.0,
+            added_mass_coefficient: 1.0,
+        },
+        ends: Ends {
+            bottom: Vec2::new(0.0, -555.0),
+            top: Vec2::new(1200.0, -5.0),
+            bottom_motion: None,
+            top_motion: None,
+        },
+        sea: Sea {
+            density: 1024.0,
+            gravity: 9.81,
+            depth: 555.0,
+        },
+        waves: Some(Waves {
+            height: 6.0,
+            period: 10.0,
+            phase: 0.0,
+            theory: WaveTheory::Deep,
+            ramp: 0.0,
+        }),
+        current: None,
+        seabed: None,
+        contents: Contents::None,
+        simulation: Simulation {
+            duration: 400.0,
+            output_interval: 0.1,
+            integrator: Integrator::Rk4 {
+                time_step: None,
+                courant: 0.8,
+            },
+        },
+    }
+}
+
+/// The paper's seabed at the lower pin's depth, with the documented defaults.
+pub fn paper_seabed() -> Seabed {
+    Seabed {
+        depth: 555.0,
+        normal_stiffness: 1e5,
+        normal_damping: 0.0,
+        friction_coefficient: 0.5,
+        friction_velocity: 0.01,
+    }
+}
+
+/// Mean of a slice.
+pub fn mean(x: &[f64]) -> f64 {
+    x.iter().sum::<f64>() / x.len() as f64
+}
