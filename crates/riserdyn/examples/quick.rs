@@ -54,6 +54,17 @@ fn main() {
     }
     let n = top.len();
     let last = &top[n - 500..];
+    if args.iter().any(|a| a == "hist") {
+        for k in (0..top.len()).step_by(200) {
+            println!(
+                "{:6.1} {:10.1} {:10.1} {:10.1}",
+                rec.time[k],
+                top[k],
+                bot[k],
+                rec.top_reaction[k].norm()
+            );
+        }
+    }
     println!(
         "top last 50 s: min {:.1} max {:.1}",
         last.iter().cloned().fold(f64::INFINITY, f64::min),

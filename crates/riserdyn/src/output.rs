@@ -72,6 +72,8 @@ pub struct MemoryRecorder {
     pub time: Vec<f64>,
     /// Node positions per output time, m.
     pub positions: Vec<Vec<Vec2>>,
+    /// Node velocities per output time, m/s.
+    pub velocities: Vec<Vec<Vec2>>,
     /// Element effective tensions per output time, N.
     pub tension_effective: Vec<Vec<f64>>,
     /// Element wall tensions per output time, N.
@@ -88,6 +90,7 @@ impl Recorder for MemoryRecorder {
     fn record(&mut self, s: &Sample<'_>) -> Result<(), RecordError> {
         self.time.push(s.time);
         self.positions.push(s.positions.to_vec());
+        self.velocities.push(s.velocities.to_vec());
         self.tension_effective.push(s.tension_effective.to_vec());
         self.tension_wall.push(s.tension_wall.to_vec());
         self.bending_moment.push(s.bending_moment.to_vec());

@@ -216,6 +216,31 @@ impl Simulation {
         })
     }
 
+    /// Replaces the initial shape by `positions` (m, N + 1 nodes, velocities zero): a
+    /// restart, or a free-decay run from a chosen deflection. The end nodes must be at
+    /// the pins' positions at t = 0 (within 1 mm).
+    pub fn set_initial_positions(&mut self, positions: Vec<Vec2>) -> Result<(), String> {
+        let n = self.system.elements();
+        if positions.len() != n + 1 {
+            return Err(format!(
+                "{} positions given for {} nodes",
+                positions.len(),
+                n + 1
+            ));
+        }
+        for (p, i) in [(0, 0), (1, n)] {
+            let pin = self.pins[p].at(0.0).position;
+            if (positions[i] - pin).norm() > 1e-3 {
+                return Err(format!(
+                    "node {i} at {:?} is not at its pin {pin:?}",
+                    positions[i]
+                ));
+            }
+        }
+        self.initial = positions;
+        Ok(())
+    }
+
     /// The case being run.
     pub fn case(&self) -> &Case {
         &self.case

@@ -1,0 +1,90 @@
+//! Convergence with tolerance and time step, and divergence detection.
+
+mod common;
+
+use riserdyn::model::*;
+use riserdyn::output::MemoryRecorder;
+use riserdyn::{Simulation, SimulationError};
+
+fn top_tension(case: &Case) -> Vec<f64> {
+    let sim = Simulation::new(case).unwrap();
+    let mut rec = MemoryRecorder::default();
+    sim.run(&mut rec).unwrap();
+    rec.top_tension()
+}
+
+fn max_difference(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+fn dormand_prince(rtol: f64) -> Integrator {
+    Integrator::DormandPrince {
+        rtol,
+        atol: rtol,
+        max_step: 0.05,
+    }
+}
+
+#[test]
+fn tightening_the_tolerance_changes_the_top_tension_little() {
+    let mut case = common::paper_case();
+    case.simulation.duration = 60.0;
+    case.simulation.integrator = dormand_prince(1e-6);
+    let loose = top_tension(&case);
+    case.simulation.integrator = dormand_prince(1e-7);
+    let tight = top_tension(&case);
+    case.simulation.integrator = dormand_prince(1e-9);
+    let reference = top_tension(&case);
+    let (d_loose, d_tight) = (
+        max_difference(&loose, &reference),
+        max_difference(&tight, &reference),
+    );
+    eprintln!("top tension, max difference to rtol 1e-9: rtol 1e-6 {d_loose:.3} N, rtol 1e-7 {d_tight:.3} N");
+    // Below 2 N (4e-6 of the mean top tension, 3e-4 of the wave range), and the error
+    // shrinks with the tolerance.
+    assert!(d_loose < 2.0, "{d_loose}");
+    assert!(d_tight < 0.5 * d_loose, "{d_tight} vs {d_loose}");
+    // And the fixed-step RK4 at its default step agrees as well.
+    case.simulation.integrator = Integrator::Rk4 {
+        time_step: None,
+        courant: 0.8,
+    };
+    let rk4 = top_tension(&case);
+    let d_rk4 = max_difference(&rk4, &reference);
+    eprintln!("top tension, max difference to rtol 1e-9: rk4 at 0.8 of its limit {d_rk4:.3} N");
+    assert!(d_rk4 < 1.0, "{d_rk4}");
+}
+
+#[test]
+fn a_too_long_fixed_step_diverges_with_a_clear_error_and_keeps_the_results() {
+    let mut case = common::paper_case();
+    case.simulation.duration = 100.0;
+    // Twice the stability limit.
+    case.simulation.integrator = Integrator::Rk4 {
+        time_step: Some(0.03),
+        courant: 0.8,
+    };
+    let sim = Simulation::new(&case).unwrap();
+    let mut rec = MemoryRecorder::default();
+    let failure = sim.run(&mut rec).unwrap_err();
+    let message = failure.to_string();
+    eprintln!("{message}");
+    match &failure.error {
+        SimulationError::Diverged {
+            time, node, nodes, ..
+        } => {
+            assert!(*time > 0.0 && *time < 100.0);
+            assert!(*node <= 80 && *nodes == 81);
+        }
+        other => panic!("unexpected {other:?}"),
+    }
+    assert!(message.contains("diverged at t = ") && message.contains("node"));
+    // Every sample up to the failure was recorded, with finite values.
+    assert_eq!(rec.time.len(), failure.report.outputs);
+    assert!(rec.time.len() >= 1);
+    assert!(rec.top_tension().iter().all(|t| t.is_finite()));
+    assert!(failure.report.statistics.steps > 0);
+}
