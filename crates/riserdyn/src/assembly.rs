@@ -266,6 +266,7 @@ impl RiserSystem {
             r.outer_diameter,
         );
         let added_mass_per_length = rho * ca * a_e;
+        let water = self.environment.at_time(t);
         for i in 0..=n {
             let mut f = Vec2::new(0.0, -self.weight_per_length * self.tributary[i]);
             let m = self.node_mass[i];
@@ -274,7 +275,7 @@ impl RiserSystem {
                 xy: 0.0,
                 yy: m,
             };
-            let (u_w, a_w) = self.environment.kinematics(pos[i], t);
+            let (u_w, a_w) = water.kinematics(pos[i]);
             let relative = u_w - vel[i];
             let first = i.saturating_sub(1);
             let last = i.min(n - 1);

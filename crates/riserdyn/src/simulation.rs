@@ -11,15 +11,12 @@ use crate::assembly::{RiserSystem, Workspace};
 use crate::catenary::{Catenary, CatenaryError, CatenaryProblem};
 use crate::ends::{PinPath, PinState};
 use crate::integrate::dormand_prince::DormandPrince;
-use crate::integrate::rk4::Rk4;
+use crate::integrate::rk4::{stable_step, Rk4};
 use crate::integrate::{IntegrationError, Integrator, OdeSystem, Statistics};
 use crate::loads::axial::{strain_for_effective_tension, PressureTerms};
 use crate::model::{Case, Integrator as IntegratorChoice};
 use crate::output::{RecordError, Recorder, Sample};
 use crate::vec2::Vec2;
-
-/// Stability limit of classical RK4 on the imaginary axis, |h λ| ≤ 2√2.
-pub const RK4_STABILITY: f64 = 2.0 * std::f64::consts::SQRT_2;
 
 /// Why a simulation could not start or did not finish.
 #[derive(Debug, thiserror::Error)]
@@ -277,14 +274,18 @@ impl Simulation {
         )
     }
 
-    /// Nominal step of the fixed-step integrator: the case's, or `courant` times the
-    /// stability limit 2√2 / ω_max of RK4 with ω_max bounded by
-    /// [`RiserSystem::max_frequency_bound`], s.
+    /// Nominal step of the fixed-step integrator, s: the case's, or `courant` times the
+    /// RK4 stability limit of the damped axial chain ([`stable_step`]) with ω_max
+    /// bounded by [`RiserSystem::max_frequency_bound`].
     pub fn fixed_time_step(&self) -> Option<f64> {
         match self.case.simulation.integrator {
-            IntegratorChoice::Rk4 { time_step, courant } => Some(
-                time_step.unwrap_or(courant * RK4_STABILITY / self.system.max_frequency_bound()),
-            ),
+            IntegratorChoice::Rk4 { time_step, courant } => Some(time_step.unwrap_or_else(|| {
+                courant
+                    * stable_step(
+                        self.system.max_frequency_bound(),
+                        self.case.riser.damping_ratio,
+                    )
+            })),
             IntegratorChoice::DormandPrince { .. } => None,
         }
     }

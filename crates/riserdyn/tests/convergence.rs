@@ -50,11 +50,11 @@ fn tightening_the_tolerance_changes_the_top_tension_little() {
     // And the fixed-step RK4 at its default step agrees as well.
     case.simulation.integrator = Integrator::Rk4 {
         time_step: None,
-        courant: 0.8,
+        courant: 0.9,
     };
     let rk4 = top_tension(&case);
     let d_rk4 = max_difference(&rk4, &reference);
-    eprintln!("top tension, max difference to rtol 1e-9: rk4 at 0.8 of its limit {d_rk4:.3} N");
+    eprintln!("top tension, max difference to rtol 1e-9: rk4 at 0.9 of its limit {d_rk4:.3} N");
     assert!(d_rk4 < 1.0, "{d_rk4}");
 }
 
@@ -65,7 +65,7 @@ fn a_too_long_fixed_step_diverges_with_a_clear_error_and_keeps_the_results() {
     // Twice the stability limit.
     case.simulation.integrator = Integrator::Rk4 {
         time_step: Some(0.03),
-        courant: 0.8,
+        courant: 0.9,
     };
     let sim = Simulation::new(&case).unwrap();
     let mut rec = MemoryRecorder::default();

@@ -37,11 +37,34 @@ impl Environment {
     /// Water velocity (m/s) and acceleration (m/s²) at `p` (m) and time `t` (s):
     /// the wave's plus the current's (steady, so it adds no acceleration).
     pub fn kinematics(&self, p: Vec2, t: f64) -> (Vec2, Vec2) {
+        self.at_time(t).kinematics(p)
+    }
+
+    /// The environment frozen at time `t` (s), for evaluation at many points.
+    pub fn at_time(&self, t: f64) -> EnvironmentAtTime<'_> {
+        EnvironmentAtTime {
+            wave: self.wave.as_ref().map(|w| w.at_time(t)),
+            current: self.current.as_ref(),
+        }
+    }
+}
+
+/// The water kinematics at one instant.
+#[derive(Clone, Copy, Debug)]
+pub struct EnvironmentAtTime<'a> {
+    wave: Option<waves::WaveAtTime<'a>>,
+    current: Option<&'a crate::model::Current>,
+}
+
+impl EnvironmentAtTime<'_> {
+    /// Water velocity (m/s) and acceleration (m/s²) at `p` (m).
+    #[inline]
+    pub fn kinematics(&self, p: Vec2) -> (Vec2, Vec2) {
         let (mut u, a) = match &self.wave {
-            Some(w) => w.kinematics(p, t),
+            Some(w) => w.kinematics(p),
             None => (Vec2::ZERO, Vec2::ZERO),
         };
-        if let Some(c) = &self.current {
+        if let Some(c) = self.current {
             u.x += current_velocity(c, p.y);
         }
         (u, a)

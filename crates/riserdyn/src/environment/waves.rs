@@ -99,12 +99,44 @@ impl AiryWave {
         self.omega
     }
 
+    /// The time-dependent factors at time `t` (s), shared by every point.
+    pub fn at_time(&self, t: f64) -> WaveAtTime<'_> {
+        let (ramp, ramp_rate, _) = ramp_factor(t, self.ramp);
+        let (sin_b, cos_b) = (self.omega * t - self.phase).sin_cos();
+        WaveAtTime {
+            wave: self,
+            ramp,
+            ramp_rate,
+            sin_b,
+            cos_b,
+        }
+    }
+
     /// Water particle velocity (m/s) and acceleration (m/s²) at point `p` (m) and time
     /// `t` (s).
     pub fn kinematics(&self, p: Vec2, t: f64) -> (Vec2, Vec2) {
-        let k = self.wavenumber;
+        self.at_time(t).kinematics(p)
+    }
+}
+
+/// A wave frozen at one instant: θ = k x − β with β = ω t − φ, so that
+/// cos θ = cos kx cos β + sin kx sin β and sin θ = sin kx cos β − cos kx sin β.
+#[derive(Clone, Copy, Debug)]
+pub struct WaveAtTime<'a> {
+    wave: &'a AiryWave,
+    ramp: f64,
+    ramp_rate: f64,
+    sin_b: f64,
+    cos_b: f64,
+}
+
+impl WaveAtTime<'_> {
+    /// Water particle velocity (m/s) and acceleration (m/s²) at point `p` (m).
+    pub fn kinematics(&self, p: Vec2) -> (Vec2, Vec2) {
+        let w = self.wave;
+        let k = w.wavenumber;
         // Horizontal and vertical depth-decay factors.
-        let (fx, fy) = match self.depth {
+        let (fx, fy) = match w.depth {
             None => {
                 let e = (k * p.y).exp();
                 (e, e)
@@ -117,14 +149,14 @@ impl AiryWave {
                 ((e_up + e_dn) / den, (e_up - e_dn) / den)
             }
         };
-        let (r, dr, _) = ramp_factor(t, self.ramp);
-        let theta = k * p.x - self.omega * t + self.phase;
-        let (s, c) = theta.sin_cos();
-        let aw = self.amplitude * self.omega;
+        let (sin_kx, cos_kx) = (k * p.x).sin_cos();
+        let c = cos_kx * self.cos_b + sin_kx * self.sin_b;
+        let s = sin_kx * self.cos_b - cos_kx * self.sin_b;
+        let aw = w.amplitude * w.omega;
         let u = Vec2::new(aw * fx * c, aw * fy * s);
         // ∂/∂t of cos θ is ω sin θ, of sin θ is −ω cos θ.
-        let a = Vec2::new(aw * self.omega * fx * s, -aw * self.omega * fy * c);
-        (u * r, a * r + u * dr)
+        let a = Vec2::new(aw * w.omega * fx * s, -aw * w.omega * fy * c);
+        (u * self.ramp, a * self.ramp + u * self.ramp_rate)
     }
 }
 

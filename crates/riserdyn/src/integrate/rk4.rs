@@ -82,9 +82,90 @@ impl Integrator for Rk4 {
     }
 }
 
+/// |R(z)| of RK4's stability function R(z) = 1 + z + z²/2 + z³/6 + z⁴/24 at z = x + iy.
+fn amplification(x: f64, y: f64) -> f64 {
+    // Horner in complex arithmetic: R = 1 + z(1 + z(1/2 + z(1/6 + z/24))).
+    let (mut re, mut im) = (1.0 / 24.0, 0.0);
+    for c in [1.0 / 6.0, 0.5, 1.0, 1.0] {
+        let (r, i) = (re * x - im * y, re * y + im * x);
+        re = r + c;
+        im = i;
+    }
+    re.hypot(im)
+}
+
+/// Largest RK4 step (s) that keeps every mode of a damped axial chain stable: modes of
+/// frequency ω = s ω_max (s ∈ (0, 1]) carry the damping ratio ζ = 2 ξ s that the element
+/// damping c = 2 ξ sqrt(k m) gives a chain's mode (ζ = ξ sqrt(μ), μ = 4 s² the
+/// eigenvalue of the chain's Laplacian). Eigenvalues λ = ω (−ζ ± sqrt(ζ² − 1)); the
+/// step is the largest h with |R(h λ)| ≤ 1 for all of them, found by bisection.
+/// Undamped, this is the imaginary-axis limit 2√2 / ω_max.
+pub fn stable_step(omega_max: f64, damping_ratio: f64) -> f64 {
+    let stable = |h: f64| {
+        (1..=400).all(|k| {
+            let s = k as f64 / 400.0;
+            let (w, zeta) = (s * omega_max, 2.0 * damping_ratio * s);
+            let (x, y) = if zeta < 1.0 {
+                (-zeta * w, w * (1.0 - zeta * zeta).sqrt())
+            } else {
+                // Overdamped: two real eigenvalues; the faster one limits the step.
+                (-w * (zeta + (zeta * zeta - 1.0).sqrt()), 0.0)
+            };
+            amplification(h * x, h * y) <= 1.0 + 1e-12
+        })
+    };
+    let (mut lo, mut hi) = (0.0, 4.0 / omega_max);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if stable(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn stable_step_limits() {
+        // Undamped: the imaginary-axis limit 2√2/ω.
+        assert!((stable_step(100.0, 0.0) * 100.0 - 2.0 * std::f64::consts::SQRT_2).abs() < 1e-6);
+        // Damping ratio 0.2 (the paper's) lowers it a little, strong damping more.
+        let h = stable_step(100.0, 0.2) * 100.0;
+        assert!(h > 2.6 && h < 2.83, "{h}");
+        assert!(stable_step(100.0, 1.0) < stable_step(100.0, 0.2));
+        // And the step found is stable on a damped oscillator, 5 % more is not.
+        for (xi, grow) in [(0.2, false), (0.2, true)] {
+            let omega = 100.0;
+            let h = stable_step(omega, xi) * if grow { 1.05 } else { 1.0 };
+            let zeta = 2.0 * xi;
+            struct Damped(f64, f64);
+            impl OdeSystem for Damped {
+                fn dim(&self) -> usize {
+                    2
+                }
+                fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+                    dy[0] = y[1];
+                    dy[1] = -self.0 * self.0 * y[0] - 2.0 * self.1 * self.0 * y[1];
+                }
+            }
+            let mut rk = Rk4::new(0.0, vec![1.0, 0.0], h);
+            let mut sys = Damped(omega, zeta);
+            let r = rk.advance_to(&mut sys, 2000.0 * h);
+            let size = rk.state()[0].abs() + rk.state()[1].abs() / omega;
+            // Bounded (by the eigenvectors' condition number, ~2 here) or blown up.
+            assert_eq!(
+                r.is_err() || size > 10.0,
+                grow,
+                "xi {xi} grow {grow}: {size}"
+            );
+        }
+    }
+
     use crate::integrate::test_systems::{Exponential, Oscillator};
 
     #[test]

@@ -14,8 +14,23 @@
 use crate::vec2::Vec2;
 
 /// Signed turning angle φ (rad) from unit tangent `incoming` to unit tangent `outgoing`.
+///
+/// With s = sin φ (cross product) and c = cos φ (dot product), φ = 2 atan(z) with
+/// z = s / (1 + c) = tan(φ/2). For |z| ≤ 0.05 (|φ| ≤ 5.7°, the angles between the
+/// elements of a riser in service) the Taylor series of atan to z¹¹ is exact to
+/// rounding (the next term is z¹²/13 < 2e-17 relative) and several times cheaper than
+/// `atan2`, which takes the rest.
 pub fn turning_angle(incoming: Vec2, outgoing: Vec2) -> f64 {
-    incoming.cross(outgoing).atan2(incoming.dot(outgoing))
+    let (s, c) = (incoming.cross(outgoing), incoming.dot(outgoing));
+    let z = s / (1.0 + c);
+    if z.abs() <= 0.05 {
+        let z2 = z * z;
+        let series = 1.0
+            - z2 * (1.0 / 3.0 - z2 * (1.0 / 5.0 - z2 * (1.0 / 7.0 - z2 * (1.0 / 9.0 - z2 / 11.0))));
+        2.0 * z * series
+    } else {
+        s.atan2(c)
+    }
 }
 
 /// Bending moment M = EJ φ / l, N m (eq. 14), with bending stiffness EJ (N m²), turning
@@ -33,6 +48,25 @@ pub fn shear_force(m_start: f64, m_end: f64, length: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn small_angle_series_matches_atan2() {
+        for k in -300..=300 {
+            let phi = k as f64 * 7e-4;
+            let (a, b) = (
+                Vec2::new(0.6, 0.8),
+                Vec2::new(
+                    0.6 * phi.cos() - 0.8 * phi.sin(),
+                    0.6 * phi.sin() + 0.8 * phi.cos(),
+                ),
+            );
+            let exact = a.cross(b).atan2(a.dot(b));
+            assert!(
+                (turning_angle(a, b) - exact).abs() <= 4.0 * f64::EPSILON * exact.abs().max(1e-300),
+                "{phi}"
+            );
+        }
+    }
 
     #[test]
     fn angle_sign_and_size() {

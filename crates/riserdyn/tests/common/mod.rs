@@ -47,7 +47,7 @@ pub fn paper_case() -> Case {
             output_interval: 0.1,
             integrator: Integrator::Rk4 {
                 time_step: None,
-                courant: 0.8,
+                courant: 0.9,
             },
         },
     }
