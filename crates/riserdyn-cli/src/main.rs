@@ -1,1 +1,226 @@
-fn main() {}
+//! The `riserdyn` command: run a case, check a case file, write a commented case file.
+//!
+//! Exit codes: 0 success; 1 the simulation failed (diverged; results up to the failure
+//! are kept); 2 bad input (case file, overrides, arguments); 3 an I/O failure.
+
+mod progress;
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use anyhow::Context;
+use clap::{Parser, Subcommand};
+use riserdyn::{RunReport, Simulation};
+use riserdyn_io::case::{default_case_text, load_case_file, load_case_str, LoadedCase};
+use riserdyn_io::results::{ResultsLayout, ResultsWriter};
+use serde_json::json;
+
+#[derive(Parser)]
+#[command(
+    name = "riserdyn",
+    version,
+    about = "Time-domain dynamics of a flexible marine riser (Pollio & Mossa's lumped-mass model)"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a case (the embedded default case, the paper's riser in its wave, if none is
+    /// given) and write timeseries.csv, fields.nc and summary.json into the output
+    /// directory.
+    Run {
+        /// Case file (TOML); omitted: the embedded default case (see `riserdyn init`).
+        case: Option<PathBuf>,
+        /// Output directory (created if missing; earlier results in it are replaced).
+        #[arg(long, default_value = "results")]
+        out: PathBuf,
+        /// Override a case key by its dotted path, e.g. --set waves.height=0 (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        overrides: Vec<String>,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+    },
+    /// Validate a case file (and overrides) without running it.
+    Check {
+        /// Case file (TOML).
+        case: PathBuf,
+        /// Override a case key by its dotted path (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        overrides: Vec<String>,
+    },
+    /// Write the fully commented default case file (the paper's riser) to PATH.
+    Init {
+        /// Where to write it.
+        #[arg(default_value = "case.toml")]
+        path: PathBuf,
+        /// Replace an existing file.
+        #[arg(long)]
+        force: bool,
+    },
+}
+
+/// A failure with its exit code.
+struct Failure {
+    code: u8,
+    error: anyhow::Error,
+}
+
+fn input(error: impl Into<anyhow::Error>) -> Failure {
+    Failure {
+        code: 2,
+        error: error.into(),
+    }
+}
+
+fn io(error: impl Into<anyhow::Error>) -> Failure {
+    Failure {
+        code: 3,
+        error: error.into(),
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Run {
+            case,
+            out,
+            overrides,
+            quiet,
+        } => run(case.as_deref(), &out, &overrides, quiet),
+        Command::Check { case, overrides } => check(&case, &overrides),
+        Command::Init { path, force } => init(&path, force),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(f) => {
+            eprintln!("error: {:#}", f.error);
+            ExitCode::from(f.code)
+        }
+    }
+}
+
+fn load(case: Option<&Path>, overrides: &[String]) -> Result<LoadedCase, Failure> {
+    let loaded = match case {
+        Some(path) => load_case_file(path, overrides),
+        None => load_case_str(default_case_text(), "default case", overrides),
+    };
+    loaded.map_err(|e| input(anyhow::anyhow!("{e}")))
+}
+
+fn check(case: &Path, overrides: &[String]) -> Result<(), Failure> {
+    let loaded = load(Some(case), overrides)?;
+    let sim = Simulation::new(&loaded.case).map_err(input)?;
+    let c = sim.catenary();
+    println!(
+        "{}: valid. Initial catenary: horizontal tension {:.1} kN, top {:.1} kN, bottom {:.1} kN, laid length {:.1} m.",
+        case.display(),
+        c.horizontal_tension() / 1e3,
+        c.top_tension() / 1e3,
+        c.bottom_tension() / 1e3,
+        c.laid_length()
+    );
+    Ok(())
+}
+
+fn init(path: &Path, force: bool) -> Result<(), Failure> {
+    if path.exists() && !force {
+        return Err(input(anyhow::anyhow!(
+            "{} exists; use --force to replace it",
+            path.display()
+        )));
+    }
+    std::fs::write(path, default_case_text())
+        .with_context(|| format!("writing {}", path.display()))
+        .map_err(io)?;
+    println!(
+        "wrote {} (the paper's riser; every key documented)",
+        path.display()
+    );
+    Ok(())
+}
+
+fn run(case: Option<&Path>, out: &Path, overrides: &[String], quiet: bool) -> Result<(), Failure> {
+    let loaded = load(case, overrides)?;
+    let sim = Simulation::new(&loaded.case).map_err(input)?;
+    let times = sim.output_times();
+    let layout = ResultsLayout {
+        case_name: loaded.case.name.clone(),
+        arc_length_node: sim.arc_lengths(),
+        planned_records: times.len(),
+    };
+    let writer = ResultsWriter::create(out, &layout).map_err(io)?;
+    let mut recorder = progress::WithProgress::new(writer, loaded.case.simulation.duration, quiet);
+    let start = Instant::now();
+    let outcome = sim.run(&mut recorder);
+    let wall = start.elapsed().as_secs_f64();
+    let writer = recorder.finish();
+    let (report, status, error) = match &outcome {
+        Ok(r) => (*r, "completed", None),
+        Err(f) => (f.report, "failed", Some(f.error.to_string())),
+    };
+    let summary = summary(&loaded, &sim, &report, status, error.as_deref(), wall);
+    writer
+        .finish(&summary)
+        .with_context(|| format!("writing results into {}", out.display()))
+        .map_err(io)?;
+    let s = report.statistics;
+    let line = format!(
+        "{} s simulated in {wall:.2} s wall: {} steps, {} rejected, {} force evaluations; results in {}",
+        report.end_time,
+        s.steps,
+        s.rejected_steps,
+        s.force_evaluations,
+        out.display()
+    );
+    match outcome {
+        Ok(_) => {
+            println!("{line}");
+            Ok(())
+        }
+        Err(f) => Err(Failure {
+            code: 1,
+            error: anyhow::anyhow!(
+                "{}\n(results up to t = {} s kept: {line})",
+                f.error,
+                report.end_time
+            ),
+        }),
+    }
+}
+
+fn summary(
+    loaded: &LoadedCase,
+    sim: &Simulation,
+    report: &RunReport,
+    status: &str,
+    error: Option<&str>,
+    wall: f64,
+) -> serde_json::Value {
+    let c = sim.catenary();
+    json!({
+        "program": "riserdyn",
+        "version": env!("CARGO_PKG_VERSION"),
+        "status": status,
+        "error": error,
+        "case": loaded.resolved,
+        "wall_time_s": wall,
+        "steps": report.statistics.steps,
+        "rejected_steps": report.statistics.rejected_steps,
+        "force_evaluations": report.statistics.force_evaluations,
+        "outputs": report.outputs,
+        "end_time_s": report.end_time,
+        "time_step_s": report.time_step,
+        "initial_catenary": {
+            "horizontal_tension_n": c.horizontal_tension(),
+            "top_tension_n": c.top_tension(),
+            "bottom_tension_n": c.bottom_tension(),
+            "laid_length_m": c.laid_length(),
+        },
+    })
+}

@@ -1,1 +1,4 @@
 //! Case files and results files for riserdyn.
+
+pub mod case;
+pub mod results;

@@ -48,8 +48,9 @@ fn solve_dense(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Vec<f64> {
         b.swap(c, p);
         for r in c + 1..n {
             let f = a[r][c] / a[c][c];
-            for k in c..n {
-                a[r][k] -= f * a[c][k];
+            let (upper, lower) = a.split_at_mut(r);
+            for (x, &p) in lower[0][c..].iter_mut().zip(&upper[c][c..]) {
+                *x -= f * p;
             }
             b[r] -= f * b[c];
         }
@@ -76,7 +77,7 @@ fn simply_supported_beam_under_uniform_load() {
     let mut nodes: Vec<Vec2> = (0..=n)
         .map(|i| Vec2::new(span * i as f64 / n as f64, -100.0))
         .collect();
-    let mut residual = |nodes: &[Vec2], ws: &mut Workspace| -> Vec<f64> {
+    let residual = |nodes: &[Vec2], ws: &mut Workspace| -> Vec<f64> {
         system.evaluate(0.0, nodes, &zero, ws);
         (1..n).map(|i| ws.force[i].y).collect()
     };

@@ -84,7 +84,7 @@ fn a_too_long_fixed_step_diverges_with_a_clear_error_and_keeps_the_results() {
     assert!(message.contains("diverged at t = ") && message.contains("node"));
     // Every sample up to the failure was recorded, with finite values.
     assert_eq!(rec.time.len(), failure.report.outputs);
-    assert!(rec.time.len() >= 1);
+    assert!(!rec.time.is_empty());
     assert!(rec.top_tension().iter().all(|t| t.is_finite()));
     assert!(failure.report.statistics.steps > 0);
 }

@@ -1,0 +1,1971 @@
+//! Case files: TOML text → a validated [`riserdyn::model::Case`].
+//!
+//! Two stages, after ripgrep's `lowargs` → `hiargs`:
+//!
+//! 1. **Raw.** The text is parsed into a spanned TOML document, the command line's
+//!    `KEY=VALUE` overrides are applied to it, and serde deserialises it into raw structs
+//!    that mirror the file one to one (`deny_unknown_fields` everywhere, every key
+//!    optional so that every missing key can be reported together).
+//! 2. **Validated.** `TryFrom<RawCase> for Case` fills in the defaults, checks the
+//!    required keys and the integrator's keys, and runs [`Case::validate`]. Every
+//!    problem found comes back at once, each with its dotted key, the value as written,
+//!    what is expected (with the unit) and where it was written: a line of the file or
+//!    an override.
+//!
+//! The format is the one of `cases/default.toml` ([`default_case_text`]), which
+//! documents every key with its unit, default and valid range. The default of `name`
+//! is the case file's name without `.toml`, or `"case"` when the origin is not a
+//! `.toml` file name.
+
+use std::borrow::Cow;
+use std::collections::HashMap;
+use std::fmt;
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use miette::{LabeledSpan, NamedSource, SourceSpan};
+use riserdyn::model::{
+    Case, Contents, Current, Ends, HarmonicMotion, Integrator, Riser, Sea, Seabed, Simulation,
+    WaveTheory, Waves,
+};
+use riserdyn::Vec2;
+use serde::{Deserialize, Serialize};
+use toml::de::{DeTable, DeValue};
+use toml::Spanned;
+
+/// Defaults of the optional keys (the values `cases/default.toml` documents).
+pub mod defaults {
+    /// `riser.poisson_ratio`: an incompressible wall, OrcaFlex's default (MODEL-NOTES 2.0).
+    pub const POISSON_RATIO: f64 = 0.5;
+    /// `riser.damping_ratio`, paper Table 1.
+    pub const DAMPING_RATIO: f64 = 0.2;
+    /// `riser.drag_coefficient`, paper Table 1.
+    pub const DRAG_COEFFICIENT: f64 = 1.0;
+    /// `riser.added_mass_coefficient`, paper Table 1.
+    pub const ADDED_MASS_COEFFICIENT: f64 = 1.0;
+    /// `ends.*_motion.phase`, rad.
+    pub const MOTION_PHASE: f64 = 0.0;
+    /// `sea.density`, kg/m³, paper Table 1.
+    pub const SEA_DENSITY: f64 = 1024.0;
+    /// `sea.gravity`, m/s².
+    pub const GRAVITY: f64 = 9.81;
+    /// `waves.phase`, rad.
+    pub const WAVE_PHASE: f64 = 0.0;
+    /// `waves.ramp`, s: no build-up, as in the paper.
+    pub const WAVE_RAMP: f64 = 0.0;
+    /// `seabed.normal_stiffness`, N/m³: OrcaFlex's default seabed normal stiffness.
+    pub const SEABED_NORMAL_STIFFNESS: f64 = 1e5;
+    /// `seabed.normal_damping`, N s/m³.
+    pub const SEABED_NORMAL_DAMPING: f64 = 0.0;
+    /// `seabed.friction_coefficient`.
+    pub const SEABED_FRICTION_COEFFICIENT: f64 = 0.5;
+    /// `seabed.friction_velocity`, m/s.
+    pub const SEABED_FRICTION_VELOCITY: f64 = 0.01;
+    /// `simulation.rtol` (dormand-prince).
+    pub const RTOL: f64 = 1e-6;
+    /// `simulation.atol` (dormand-prince), m and m/s.
+    pub const ATOL: f64 = 1e-6;
+    /// `simulation.max_step` (dormand-prince), s.
+    pub const MAX_STEP: f64 = 0.05;
+    /// `simulation.courant` (rk4).
+    pub const COURANT: f64 = 0.9;
+    /// `name` when the origin is not a `.toml` file name.
+    pub const NAME: &str = "case";
+}
+
+// ---------------------------------------------------------------------------------------
+// Public API
+// ---------------------------------------------------------------------------------------
+
+/// A case loaded from TOML: the validated model and every key with its default filled
+/// in.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoadedCase {
+    /// The validated case.
+    pub case: Case,
+    /// Every key of the case, defaults filled in, in the layout of the case file (for
+    /// `summary.json`). Absent optional sections stay absent; so does `simulation.time_step`
+    /// when rk4 takes its step from the stability limit.
+    pub resolved: serde_json::Value,
+}
+
+/// The embedded default case, the paper's riser (`cases/default.toml`); also the
+/// output of `riserdyn init`.
+pub fn default_case_text() -> &'static str {
+    include_str!("../../../cases/default.toml")
+}
+
+/// Loads a case from TOML text. `origin` names the text in messages (a file name);
+/// `overrides` are `KEY=VALUE` strings applied to the document before it is read.
+pub fn load_case_str(
+    text: &str,
+    origin: &str,
+    overrides: &[String],
+) -> Result<LoadedCase, CaseError> {
+    let overrides = overrides
+        .iter()
+        .map(|o| Override::parse(o))
+        .collect::<Result<Vec<_>, _>>()?;
+    let source = || Arc::new(NamedSource::new(origin, text.to_string()));
+
+    let mut document = DeTable::parse(text).map_err(|e| {
+        let span = e.span().unwrap_or(0..0);
+        CaseError::Syntax {
+            origin: origin.to_string(),
+            line: line_of(text, span.start),
+            message: e.message().to_string(),
+            src: source(),
+            span: span.into(),
+        }
+    })?;
+    let mut set_by = Vec::new();
+    for (index, o) in overrides.iter().enumerate() {
+        o.apply(document.get_mut(), index, &mut set_by)?;
+    }
+    let locator = Locator::new(text, document.get_ref(), &overrides, set_by);
+    let invalid = |problems: Vec<Problem>| invalid(origin, text, problems);
+
+    let mut raw: RawCase = serde_path_to_error::deserialize(toml::de::Deserializer::from(document))
+        .map_err(|e| invalid(vec![locator.schema_problem(e)]))?;
+    raw.name.get_or_insert_with(|| default_name(origin));
+    match Case::try_from(raw) {
+        Ok(case) => {
+            let resolved = serde_json::to_value(RawCase::resolved(&case))
+                .expect("a resolved case serialises to JSON");
+            Ok(LoadedCase { case, resolved })
+        }
+        Err(mut problems) => {
+            for p in &mut problems {
+                p.location = locator.locate(&p.key);
+            }
+            Err(invalid(problems))
+        }
+    }
+}
+
+/// Loads a case file; see [`load_case_str`].
+pub fn load_case_file(path: &Path, overrides: &[String]) -> Result<LoadedCase, CaseError> {
+    let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    load_case_str(&text, &path.display().to_string(), overrides)
+}
+
+/// The case with every default filled in, as a case file (loading it gives the same
+/// case).
+pub fn resolved_case_toml(loaded: &LoadedCase) -> String {
+    toml::to_string(&RawCase::resolved(&loaded.case)).expect("a resolved case serialises to TOML")
+}
+
+/// Why a case could not be loaded.
+#[derive(Debug, thiserror::Error, miette::Diagnostic)]
+pub enum CaseError {
+    /// The case file could not be read.
+    #[error("cannot read case file {}: {source}", path.display())]
+    #[diagnostic(code(riserdyn::case::read))]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// A command-line override is not `KEY=VALUE` with a dotted key.
+    #[error(
+        "malformed override `{text}`: {reason}; expected KEY=VALUE with a dotted KEY, \
+         e.g. `waves.height=0`"
+    )]
+    #[diagnostic(code(riserdyn::case::override_syntax))]
+    Override {
+        /// The override as given.
+        text: String,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// The text is not TOML.
+    #[error("{origin}, line {line}: invalid TOML: {message}")]
+    #[diagnostic(code(riserdyn::case::syntax))]
+    Syntax {
+        /// The file name.
+        origin: String,
+        /// 1-based line of the error.
+        line: usize,
+        /// The parser's message.
+        message: String,
+        /// The text, for the snippet.
+        #[source_code]
+        src: Arc<NamedSource<String>>,
+        /// Where the parser stopped.
+        #[label("here")]
+        span: SourceSpan,
+    },
+    /// The case has problems: unknown keys, wrong types, missing keys, unknown enum
+    /// values, or parameters outside their physical range. Serde reports the first
+    /// problem of the schema; after that, every problem of the case comes at once.
+    #[error("{}", render_problems(.origin, .problems))]
+    #[diagnostic(code(riserdyn::case::invalid))]
+    Invalid {
+        /// The file name.
+        origin: String,
+        /// Every problem, in the order of the file.
+        problems: Vec<Problem>,
+        /// The text, for the snippet.
+        #[source_code]
+        src: Arc<NamedSource<String>>,
+        /// One label per problem located in the file.
+        #[label(collection)]
+        labels: Vec<LabeledSpan>,
+    },
+}
+
+impl CaseError {
+    /// The problems of an [`CaseError::Invalid`] case (empty for the other kinds).
+    pub fn problems(&self) -> &[Problem] {
+        match self {
+            CaseError::Invalid { problems, .. } => problems,
+            _ => &[],
+        }
+    }
+}
+
+/// One problem of a case.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    /// Dotted case-file key, e.g. `riser.inner_diameter` or `current.profile[2]`.
+    pub key: String,
+    /// The value as written (`None` for a missing key or a table); `(default)` marks a
+    /// default value.
+    pub value: Option<String>,
+    /// What is wrong and what is expected, with the unit.
+    pub message: String,
+    /// Where the key was written.
+    pub location: Location,
+}
+
+/// Where a key of a case was written.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Location {
+    /// In the case text.
+    Line {
+        /// 1-based line number.
+        line: usize,
+        /// Byte range of the value (of the section header for a key left out of it).
+        span: Range<usize>,
+    },
+    /// Set by this command-line override.
+    Override(String),
+    /// Nowhere: a key missing from a section that is missing too.
+    Unknown,
+}
+
+impl fmt::Display for Problem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.location {
+            Location::Line { line, .. } => write!(f, "line {line}: ")?,
+            Location::Override(text) => write!(f, "override `{text}`: ")?,
+            Location::Unknown => {}
+        }
+        match &self.value {
+            Some(value) => write!(f, "{} = {}: {}", self.key, value, self.message),
+            None => write!(f, "{}: {}", self.key, self.message),
+        }
+    }
+}
+
+fn render_problems(origin: &str, problems: &[Problem]) -> String {
+    match problems {
+        [one] if one.location == Location::Unknown => format!("{origin}: {one}"),
+        [one] => format!("{origin}, {one}"),
+        _ => {
+            let mut s = format!("{origin}: {} problems in the case:", problems.len());
+            for p in problems {
+                s.push_str("\n  ");
+                s.push_str(&p.to_string());
+            }
+            s
+        }
+    }
+}
+
+fn invalid(origin: &str, text: &str, mut problems: Vec<Problem>) -> CaseError {
+    problems.sort_by_key(|p| match &p.location {
+        Location::Line { line, .. } => (0, *line),
+        Location::Override(_) => (1, 0),
+        Location::Unknown => (2, 0),
+    });
+    let labels = problems
+        .iter()
+        .filter_map(|p| match &p.location {
+            Location::Line { span, .. } => Some(LabeledSpan::new_with_span(
+                // The first clause: the list of allowed keys stays in the message.
+                Some(format!(
+                    "{}: {}",
+                    p.key,
+                    p.message.split("; ").next().unwrap_or("")
+                )),
+                span.clone(),
+            )),
+            _ => None,
+        })
+        .collect();
+    CaseError::Invalid {
+        origin: origin.to_string(),
+        problems,
+        src: Arc::new(NamedSource::new(origin, text.to_string())),
+        labels,
+    }
+}
+
+fn default_name(origin: &str) -> String {
+    let path = Path::new(origin);
+    match (path.extension(), path.file_stem()) {
+        (Some(ext), Some(stem)) if ext == "toml" => stem.to_string_lossy().into_owned(),
+        _ => defaults::NAME.to_string(),
+    }
+}
+
+/// 1-based line of a byte offset.
+fn line_of(text: &str, offset: usize) -> usize {
+    let end = offset.min(text.len());
+    text.as_bytes()[..end]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
+}
+
+// ---------------------------------------------------------------------------------------
+// The keys of the case file, with what each expects (for the messages)
+// ---------------------------------------------------------------------------------------
+
+/// Every key of the case file and what it expects, with the unit. The parent of a key
+/// is its section; the keys of a section are what the section allows.
+const KEYS: &[(&str, &str)] = &[
+    ("name", "a string (free text)"),
+    ("riser", "a table [riser]"),
+    ("riser.length", "a number > 0, the unstretched length (m)"),
+    ("riser.elements", "an integer ≥ 2, the number of elements"),
+    (
+        "riser.outer_diameter",
+        "a number > 0, the outer diameter (m)",
+    ),
+    (
+        "riser.inner_diameter",
+        "a number ≥ 0 below riser.outer_diameter, the bore (m)",
+    ),
+    (
+        "riser.mass_per_length",
+        "a number > 0, the structural mass per length (kg/m)",
+    ),
+    ("riser.axial_stiffness", "a number > 0, EA (N)"),
+    ("riser.bending_stiffness", "a number ≥ 0, EJ (N m^2)"),
+    ("riser.poisson_ratio", "a number in [0, 0.5] (-)"),
+    (
+        "riser.damping_ratio",
+        "a number ≥ 0, the critical damping ratio (-)",
+    ),
+    ("riser.drag_coefficient", "a number ≥ 0 (-)"),
+    ("riser.added_mass_coefficient", "a number ≥ 0 (-)"),
+    ("ends", "a table [ends]"),
+    ("ends.bottom", "a point [x, y] (m), y < 0"),
+    ("ends.top", "a point [x, y] (m), y < 0"),
+    ("ends.bottom_motion", "a table [ends.bottom_motion]"),
+    ("ends.bottom_motion.amplitude", "an amplitude [ax, ay] (m)"),
+    ("ends.bottom_motion.period", "a number > 0 (s)"),
+    ("ends.bottom_motion.phase", "a finite number (rad)"),
+    ("ends.bottom_motion.ramp", "a number ≥ 0 (s)"),
+    ("ends.top_motion", "a table [ends.top_motion]"),
+    ("ends.top_motion.amplitude", "an amplitude [ax, ay] (m)"),
+    ("ends.top_motion.period", "a number > 0 (s)"),
+    ("ends.top_motion.phase", "a finite number (rad)"),
+    ("ends.top_motion.ramp", "a number ≥ 0 (s)"),
+    ("sea", "a table [sea]"),
+    ("sea.density", "a number > 0 (kg/m^3)"),
+    ("sea.gravity", "a number > 0 (m/s^2)"),
+    ("sea.depth", "a number > 0 (m)"),
+    ("waves", "a table [waves]"),
+    ("waves.height", "a number ≥ 0, crest to trough (m)"),
+    ("waves.period", "a number > 0 (s)"),
+    ("waves.phase", "a finite number (rad)"),
+    ("waves.theory", "one of \"deep\", \"finite\""),
+    ("waves.ramp", "a number ≥ 0 (s)"),
+    ("current", "a table [current]"),
+    (
+        "current.profile",
+        "an array of [y (m, ≤ 0), u (m/s)] pairs ordered by decreasing y",
+    ),
+    ("seabed", "a table [seabed]"),
+    ("seabed.depth", "a number > 0 (m)"),
+    ("seabed.normal_stiffness", "a number ≥ 0 (N/m^3)"),
+    ("seabed.normal_damping", "a number ≥ 0 (N s/m^3)"),
+    ("seabed.friction_coefficient", "a number ≥ 0 (-)"),
+    ("seabed.friction_velocity", "a number > 0 (m/s)"),
+    ("contents", "a table [contents]"),
+    ("contents.model", "one of \"none\""),
+    ("simulation", "a table [simulation]"),
+    ("simulation.duration", "a number > 0 (s)"),
+    (
+        "simulation.output_interval",
+        "a number > 0 and ≤ simulation.duration (s)",
+    ),
+    (
+        "simulation.integrator",
+        "one of \"rk4\", \"dormand-prince\"",
+    ),
+    ("simulation.rtol", "a number in (0, 1) (dormand-prince)"),
+    (
+        "simulation.atol",
+        "a number > 0 (m and m/s) (dormand-prince)",
+    ),
+    ("simulation.max_step", "a number > 0 (s) (dormand-prince)"),
+    ("simulation.time_step", "a number > 0 (s) (rk4)"),
+    ("simulation.courant", "a number in (0, 1] (rk4)"),
+];
+
+/// The key without array indices: `current.profile[2][0]` → `current.profile`.
+fn schema_key(key: &str) -> &str {
+    key.find('[').map_or(key, |i| &key[..i])
+}
+
+fn parent_of(key: &str) -> &str {
+    key.rfind('.').map_or("", |i| &key[..i])
+}
+
+fn expectation(key: &str) -> &'static str {
+    let key = schema_key(key);
+    KEYS.iter()
+        .find(|(k, _)| *k == key)
+        .map_or("a key of the case file", |(_, e)| e)
+}
+
+/// What a section allows: `name, [riser], …` at the top, `length, elements, …` in
+/// `[riser]`.
+fn allowed_keys(section: &str) -> String {
+    let tables: Vec<&str> = KEYS
+        .iter()
+        .filter(|(_, e)| e.starts_with("a table"))
+        .map(|(k, _)| *k)
+        .collect();
+    KEYS.iter()
+        .filter(|(k, _)| parent_of(k) == section)
+        .map(|(k, _)| {
+            let leaf = &k[k.rfind('.').map_or(0, |i| i + 1)..];
+            if tables.contains(k) {
+                format!("[{k}]")
+            } else {
+                leaf.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn section_name(section: &str) -> String {
+    if section.is_empty() {
+        "the top level".to_string()
+    } else {
+        format!("[{section}]")
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Overrides
+// ---------------------------------------------------------------------------------------
+
+/// A parsed `KEY=VALUE` override.
+#[derive(Debug)]
+struct Override {
+    text: String,
+    key: String,
+    segments: Vec<String>,
+    value: String,
+}
+
+impl Override {
+    fn parse(text: &str) -> Result<Self, CaseError> {
+        let fail = |reason: &str| CaseError::Override {
+            text: text.to_string(),
+            reason: reason.to_string(),
+        };
+        let (key, value) = text.split_once('=').ok_or_else(|| fail("no `=`"))?;
+        let key = key.trim();
+        if key.is_empty() {
+            return Err(fail("empty key"));
+        }
+        let segments: Vec<String> = key.split('.').map(|s| s.trim().to_string()).collect();
+        for s in &segments {
+            if s.is_empty() {
+                return Err(fail(&format!("empty part in the key `{key}`")));
+            }
+            if !s
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+            {
+                return Err(fail(&format!(
+                    "`{s}` is not a bare TOML key (letters, digits, `_` and `-`)"
+                )));
+            }
+        }
+        Ok(Self {
+            text: text.to_string(),
+            key: segments.join("."),
+            segments,
+            value: value.trim().to_string(),
+        })
+    }
+
+    /// The value as TOML, or as a string when it is not TOML.
+    fn toml_value(&self) -> Spanned<DeValue<'_>> {
+        DeValue::parse(&self.value).unwrap_or_else(|_| {
+            Spanned::new(0..0, DeValue::String(Cow::Borrowed(self.value.as_str())))
+        })
+    }
+
+    /// Sets the value in the document, creating the missing tables; records in `set_by`
+    /// the key and each table it creates, with the index of the override.
+    fn apply<'a>(
+        &'a self,
+        root: &mut DeTable<'a>,
+        index: usize,
+        set_by: &mut Vec<(String, usize)>,
+    ) -> Result<(), CaseError> {
+        let (last, tables) = self.segments.split_last().expect("a key has a segment");
+        let mut table = root;
+        let mut path = String::new();
+        for segment in tables {
+            if !path.is_empty() {
+                path.push('.');
+            }
+            path.push_str(segment);
+            if !table.contains_key(segment.as_str()) {
+                table.insert(
+                    Spanned::new(0..0, Cow::Borrowed(segment.as_str())),
+                    Spanned::new(0..0, DeValue::Table(DeTable::new())),
+                );
+                set_by.push((path.clone(), index));
+            }
+            match table.get_mut(segment.as_str()).map(Spanned::get_mut) {
+                Some(DeValue::Table(t)) => table = t,
+                Some(other) => {
+                    return Err(CaseError::Override {
+                        text: self.text.clone(),
+                        reason: format!("`{path}` is {}, not a table", other.type_str()),
+                    })
+                }
+                None => unreachable!("the table was just inserted"),
+            }
+        }
+        table.insert(
+            Spanned::new(0..0, Cow::Borrowed(last.as_str())),
+            self.toml_value(),
+        );
+        set_by.push((self.key.clone(), index));
+        Ok(())
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Where each key was written
+// ---------------------------------------------------------------------------------------
+
+struct Written {
+    span: Range<usize>,
+    is_table: bool,
+}
+
+/// Finds where a dotted key was written: a line of the text or an override.
+struct Locator<'t> {
+    text: &'t str,
+    written: HashMap<String, Written>,
+    /// `(key, override, its value)`: the keys set, and the tables created, by the
+    /// overrides, the last override first (it wins).
+    set_by: Vec<(String, String, String)>,
+}
+
+impl<'t> Locator<'t> {
+    fn new(
+        text: &'t str,
+        document: &DeTable<'_>,
+        overrides: &[Override],
+        set_by: Vec<(String, usize)>,
+    ) -> Self {
+        let mut written = HashMap::new();
+        walk_table("", document, &mut written);
+        let set_by = set_by
+            .into_iter()
+            .rev()
+            .map(|(key, i)| (key, overrides[i].text.clone(), overrides[i].value.clone()))
+            .collect();
+        Self {
+            text,
+            written,
+            set_by,
+        }
+    }
+
+    /// The override that set `key` or a key or table containing it.
+    fn override_of(&self, key: &str) -> Option<(&str, &str)> {
+        self.set_by.iter().find_map(|(k, text, value)| {
+            let inside = key
+                .strip_prefix(k.as_str())
+                .is_some_and(|rest| rest.is_empty() || rest.starts_with(['.', '[']));
+            inside.then_some((text.as_str(), value.as_str()))
+        })
+    }
+
+    /// Where `key`, or else its nearest written section, was written.
+    fn locate(&self, key: &str) -> Location {
+        let mut key = key;
+        loop {
+            if let Some((text, _)) = self.override_of(key) {
+                return Location::Override(text.to_string());
+            }
+            if let Some(w) = self.written.get(key) {
+                return Location::Line {
+                    line: line_of(self.text, w.span.start),
+                    span: w.span.clone(),
+                };
+            }
+            match key.rfind(['.', '[']) {
+                Some(i) => key = &key[..i],
+                None => return Location::Unknown,
+            }
+        }
+    }
+
+    /// The value of `key` as written, `None` for a table.
+    fn value_of(&self, key: &str) -> Option<String> {
+        if let Some((_, value)) = self.override_of(key) {
+            return self
+                .written
+                .get(key)
+                .is_none_or(|w| !w.is_table)
+                .then(|| value.to_string());
+        }
+        let w = self.written.get(key)?;
+        (!w.is_table).then(|| {
+            self.text
+                .get(w.span.clone())
+                .unwrap_or("")
+                .trim()
+                .to_string()
+        })
+    }
+
+    /// The problem behind a serde error: unknown key, wrong type or unknown value.
+    fn schema_problem(&self, e: serde_path_to_error::Error<toml::de::Error>) -> Problem {
+        let path = e.path().to_string();
+        let message = e.into_inner().message().to_string();
+        let mut key = if path == "." { String::new() } else { path };
+        let message = if message.starts_with("unknown field") {
+            let section = parent_of(&key);
+            let what = if self.written.get(&key).is_some_and(|w| w.is_table) {
+                "unknown section"
+            } else {
+                "unknown key"
+            };
+            format!(
+                "{what}; {} allows only: {}",
+                section_name(section),
+                allowed_keys(section)
+            )
+        } else if message.starts_with("unknown variant") {
+            format!("unknown value; expected {}", expectation(&key))
+        } else if let Some(field) = message
+            .strip_prefix("missing field `")
+            .and_then(|m| m.split('`').next())
+        {
+            if !key.is_empty() {
+                key.push('.');
+            }
+            key.push_str(field);
+            format!("missing; expected {}", expectation(&key))
+        } else {
+            format!("wrong type; expected {}", expectation(&key))
+        };
+        Problem {
+            value: self.value_of(&key),
+            location: self.locate(&key),
+            key,
+            message,
+        }
+    }
+}
+
+fn join(prefix: &str, key: &str) -> String {
+    if prefix.is_empty() {
+        key.to_string()
+    } else {
+        format!("{prefix}.{key}")
+    }
+}
+
+fn walk_table(prefix: &str, table: &DeTable<'_>, out: &mut HashMap<String, Written>) {
+    for (k, v) in table.iter() {
+        walk_value(join(prefix, k.get_ref()), v, out);
+    }
+}
+
+fn walk_value(path: String, value: &Spanned<DeValue<'_>>, out: &mut HashMap<String, Written>) {
+    match value.get_ref() {
+        DeValue::Table(t) => walk_table(&path, t, out),
+        DeValue::Array(items) => {
+            for (i, item) in items.iter().enumerate() {
+                walk_value(format!("{path}[{i}]"), item, out);
+            }
+        }
+        _ => {}
+    }
+    let is_table = value.get_ref().is_table();
+    out.insert(
+        path,
+        Written {
+            span: value.span(),
+            is_table,
+        },
+    );
+}
+
+// ---------------------------------------------------------------------------------------
+// Raw stage: the file's layout, every key optional
+// ---------------------------------------------------------------------------------------
+
+/// The case file as written.
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawCase {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    name: Option<String>,
+    #[serde(default)]
+    riser: RawRiser,
+    #[serde(default)]
+    ends: RawEnds,
+    #[serde(default)]
+    sea: RawSea,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    waves: Option<RawWaves>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    current: Option<RawCurrent>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    seabed: Option<RawSeabed>,
+    #[serde(default)]
+    contents: RawContents,
+    #[serde(default)]
+    simulation: RawSimulation,
+}
+
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawRiser {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    length: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    elements: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    outer_diameter: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    inner_diameter: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    mass_per_length: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    axial_stiffness: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    bending_stiffness: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    poisson_ratio: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    damping_ratio: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    drag_coefficient: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    added_mass_coefficient: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawEnds {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    bottom: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    top: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    bottom_motion: Option<RawMotion>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    top_motion: Option<RawMotion>,
+}
+
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawMotion {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    amplitude: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    period: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    phase: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ramp: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawSea {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    density: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    gravity: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    depth: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawWaves {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    height: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    period: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    phase: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    theory: Option<RawTheory>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ramp: Option<f64>,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+enum RawTheory {
+    Deep,
+    Finite,
+}
+
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawCurrent {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    profile: Option<Vec<[f64; 2]>>,
+}
+
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawSeabed {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    depth: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    normal_stiffness: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    normal_damping: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    friction_coefficient: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    friction_velocity: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawContents {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    model: Option<RawContentsModel>,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+enum RawContentsModel {
+    None,
+}
+
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawSimulation {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    duration: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    output_interval: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    integrator: Option<RawIntegrator>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rtol: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    atol: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    max_step: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    time_step: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    courant: Option<f64>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+enum RawIntegrator {
+    Rk4,
+    DormandPrince,
+}
+
+impl RawIntegrator {
+    fn name(self) -> &'static str {
+        match self {
+            RawIntegrator::Rk4 => "rk4",
+            RawIntegrator::DormandPrince => "dormand-prince",
+        }
+    }
+}
+
+fn point(p: [f64; 2]) -> Vec2 {
+    Vec2::new(p[0], p[1])
+}
+
+fn pair(p: Vec2) -> [f64; 2] {
+    [p.x, p.y]
+}
+
+impl RawMotion {
+    fn resolved(m: &HarmonicMotion) -> Self {
+        Self {
+            amplitude: Some(pair(m.amplitude)),
+            period: Some(m.period),
+            phase: Some(m.phase),
+            ramp: Some(m.ramp),
+        }
+    }
+}
+
+impl RawCase {
+    /// The raw form of a case with every key set (absent optional sections stay absent).
+    fn resolved(case: &Case) -> Self {
+        let r = &case.riser;
+        let (integrator, rtol, atol, max_step, time_step, courant) =
+            match case.simulation.integrator {
+                Integrator::Rk4 { time_step, courant } => (
+                    RawIntegrator::Rk4,
+                    None,
+                    None,
+                    None,
+                    time_step,
+                    Some(courant),
+                ),
+                Integrator::DormandPrince {
+                    rtol,
+                    atol,
+                    max_step,
+                } => (
+                    RawIntegrator::DormandPrince,
+                    Some(rtol),
+                    Some(atol),
+                    Some(max_step),
+                    None,
+                    None,
+                ),
+            };
+        Self {
+            name: Some(case.name.clone()),
+            riser: RawRiser {
+                length: Some(r.length),
+                elements: Some(r.elements),
+                outer_diameter: Some(r.outer_diameter),
+                inner_diameter: Some(r.inner_diameter),
+                mass_per_length: Some(r.mass_per_length),
+                axial_stiffness: Some(r.axial_stiffness),
+                bending_stiffness: Some(r.bending_stiffness),
+                poisson_ratio: Some(r.poisson_ratio),
+                damping_ratio: Some(r.damping_ratio),
+                drag_coefficient: Some(r.drag_coefficient),
+                added_mass_coefficient: Some(r.added_mass_coefficient),
+            },
+            ends: RawEnds {
+                bottom: Some(pair(case.ends.bottom)),
+                top: Some(pair(case.ends.top)),
+                bottom_motion: case.ends.bottom_motion.as_ref().map(RawMotion::resolved),
+                top_motion: case.ends.top_motion.as_ref().map(RawMotion::resolved),
+            },
+            sea: RawSea {
+                density: Some(case.sea.density),
+                gravity: Some(case.sea.gravity),
+                depth: Some(case.sea.depth),
+            },
+            waves: case.waves.as_ref().map(|w| RawWaves {
+                height: Some(w.height),
+                period: Some(w.period),
+                phase: Some(w.phase),
+                theory: Some(match w.theory {
+                    WaveTheory::Deep => RawTheory::Deep,
+                    WaveTheory::Finite => RawTheory::Finite,
+                }),
+                ramp: Some(w.ramp),
+            }),
+            current: case.current.as_ref().map(|c| RawCurrent {
+                profile: Some(c.profile.iter().map(|&(y, u)| [y, u]).collect()),
+            }),
+            seabed: case.seabed.as_ref().map(|b| RawSeabed {
+                depth: Some(b.depth),
+                normal_stiffness: Some(b.normal_stiffness),
+                normal_damping: Some(b.normal_damping),
+                friction_coefficient: Some(b.friction_coefficient),
+                friction_velocity: Some(b.friction_velocity),
+            }),
+            contents: RawContents {
+                model: Some(match case.contents {
+                    Contents::None => RawContentsModel::None,
+                }),
+            },
+            simulation: RawSimulation {
+                duration: Some(case.simulation.duration),
+                output_interval: Some(case.simulation.output_interval),
+                integrator: Some(integrator),
+                rtol,
+                atol,
+                max_step,
+                time_step,
+                courant,
+            },
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Raw → validated
+// ---------------------------------------------------------------------------------------
+
+/// Collects the problems of the conversion; missing required keys get placeholders so
+/// that the rest of the case can still be checked.
+struct Conversion {
+    problems: Vec<Problem>,
+    missing: Vec<String>,
+}
+
+impl Conversion {
+    fn required<T>(&mut self, key: &str, value: Option<T>, placeholder: T) -> T {
+        value.unwrap_or_else(|| {
+            self.problems.push(Problem {
+                key: key.to_string(),
+                value: None,
+                message: format!("missing; expected {}", expectation(key)),
+                location: Location::Unknown,
+            });
+            self.missing.push(key.to_string());
+            placeholder
+        })
+    }
+
+    fn number(&mut self, key: &str, value: Option<f64>) -> f64 {
+        self.required(key, value, f64::NAN)
+    }
+
+    fn point(&mut self, key: &str, value: Option<[f64; 2]>) -> Vec2 {
+        point(self.required(key, value, [f64::NAN; 2]))
+    }
+
+    fn motion(&mut self, key: &str, m: Option<RawMotion>) -> Option<HarmonicMotion> {
+        let m = m?;
+        let period = self.number(&format!("{key}.period"), m.period);
+        Some(HarmonicMotion {
+            amplitude: self.point(&format!("{key}.amplitude"), m.amplitude),
+            period,
+            phase: m.phase.unwrap_or(defaults::MOTION_PHASE),
+            ramp: m.ramp.unwrap_or(period),
+        })
+    }
+
+    /// A key that belongs to the other integrator.
+    fn foreign(
+        &mut self,
+        key: &str,
+        value: Option<f64>,
+        owner: RawIntegrator,
+        used: RawIntegrator,
+    ) {
+        if let Some(v) = value {
+            self.problems.push(Problem {
+                key: format!("simulation.{key}"),
+                value: Some(v.to_string()),
+                message: format!(
+                    "applies only to integrator = \"{}\", and this case has integrator = \"{}\"; \
+                     remove it or change simulation.integrator",
+                    owner.name(),
+                    used.name()
+                ),
+                location: Location::Unknown,
+            });
+        }
+    }
+}
+
+/// Every dotted key (and array element) present in a JSON value.
+fn json_keys(prefix: &str, value: &serde_json::Value, out: &mut Vec<String>) {
+    match value {
+        serde_json::Value::Object(map) => {
+            for (k, v) in map {
+                let key = join(prefix, k);
+                json_keys(&key, v, out);
+                out.push(key);
+            }
+        }
+        serde_json::Value::Array(items) => {
+            for (i, v) in items.iter().enumerate() {
+                let key = format!("{prefix}[{i}]");
+                json_keys(&key, v, out);
+                out.push(key);
+            }
+        }
+        _ => {}
+    }
+}
+
+impl TryFrom<RawCase> for Case {
+    type Error = Vec<Problem>;
+
+    /// Fills in the defaults and checks the case; returns every problem found, with
+    /// [`Location::Unknown`] (the loader locates them).
+    fn try_from(raw: RawCase) -> Result<Case, Vec<Problem>> {
+        let mut given = Vec::new();
+        json_keys(
+            "",
+            &serde_json::to_value(&raw).expect("a raw case serialises to JSON"),
+            &mut given,
+        );
+        let mut c = Conversion {
+            problems: Vec::new(),
+            missing: Vec::new(),
+        };
+
+        let r = raw.riser;
+        let riser = Riser {
+            length: c.number("riser.length", r.length),
+            elements: c.required("riser.elements", r.elements, 0),
+            outer_diameter: c.number("riser.outer_diameter", r.outer_diameter),
+            inner_diameter: c.number("riser.inner_diameter", r.inner_diameter),
+            mass_per_length: c.number("riser.mass_per_length", r.mass_per_length),
+            axial_stiffness: c.number("riser.axial_stiffness", r.axial_stiffness),
+            bending_stiffness: c.number("riser.bending_stiffness", r.bending_stiffness),
+            poisson_ratio: r.poisson_ratio.unwrap_or(defaults::POISSON_RATIO),
+            damping_ratio: r.damping_ratio.unwrap_or(defaults::DAMPING_RATIO),
+            drag_coefficient: r.drag_coefficient.unwrap_or(defaults::DRAG_COEFFICIENT),
+            added_mass_coefficient: r
+                .added_mass_coefficient
+                .unwrap_or(defaults::ADDED_MASS_COEFFICIENT),
+        };
+        let e = raw.ends;
+        let ends = Ends {
+            bottom: c.point("ends.bottom", e.bottom),
+            top: c.point("ends.top", e.top),
+            bottom_motion: c.motion("ends.bottom_motion", e.bottom_motion),
+            top_motion: c.motion("ends.top_motion", e.top_motion),
+        };
+        let sea = Sea {
+            density: raw.sea.density.unwrap_or(defaults::SEA_DENSITY),
+            gravity: raw.sea.gravity.unwrap_or(defaults::GRAVITY),
+            depth: raw.sea.depth.unwrap_or(-ends.bottom.y),
+        };
+        let waves = raw.waves.map(|w| Waves {
+            height: c.number("waves.height", w.height),
+            period: c.number("waves.period", w.period),
+            phase: w.phase.unwrap_or(defaults::WAVE_PHASE),
+            theory: match w.theory.unwrap_or(RawTheory::Deep) {
+                RawTheory::Deep => WaveTheory::Deep,
+                RawTheory::Finite => WaveTheory::Finite,
+            },
+            ramp: w.ramp.unwrap_or(defaults::WAVE_RAMP),
+        });
+        let current = raw.current.map(|cur| Current {
+            profile: c
+                .required("current.profile", cur.profile, Vec::new())
+                .into_iter()
+                .map(|[y, u]| (y, u))
+                .collect(),
+        });
+        let seabed = raw.seabed.map(|b| Seabed {
+            depth: b.depth.unwrap_or(sea.depth),
+            normal_stiffness: b
+                .normal_stiffness
+                .unwrap_or(defaults::SEABED_NORMAL_STIFFNESS),
+            normal_damping: b.normal_damping.unwrap_or(defaults::SEABED_NORMAL_DAMPING),
+            friction_coefficient: b
+                .friction_coefficient
+                .unwrap_or(defaults::SEABED_FRICTION_COEFFICIENT),
+            friction_velocity: b
+                .friction_velocity
+                .unwrap_or(defaults::SEABED_FRICTION_VELOCITY),
+        });
+        let contents = match raw.contents.model.unwrap_or(RawContentsModel::None) {
+            RawContentsModel::None => Contents::None,
+        };
+        let s = raw.simulation;
+        let kind = s.integrator.unwrap_or(RawIntegrator::Rk4);
+        let (rk4, dp) = (RawIntegrator::Rk4, RawIntegrator::DormandPrince);
+        let integrator = match kind {
+            RawIntegrator::Rk4 => {
+                c.foreign("rtol", s.rtol, dp, kind);
+                c.foreign("atol", s.atol, dp, kind);
+                c.foreign("max_step", s.max_step, dp, kind);
+                Integrator::Rk4 {
+                    time_step: s.time_step,
+                    courant: s.courant.unwrap_or(defaults::COURANT),
+                }
+            }
+            RawIntegrator::DormandPrince => {
+                c.foreign("time_step", s.time_step, rk4, kind);
+                c.foreign("courant", s.courant, rk4, kind);
+                Integrator::DormandPrince {
+                    rtol: s.rtol.unwrap_or(defaults::RTOL),
+                    atol: s.atol.unwrap_or(defaults::ATOL),
+                    max_step: s.max_step.unwrap_or(defaults::MAX_STEP),
+                }
+            }
+        };
+        let simulation = Simulation {
+            duration: c.number("simulation.duration", s.duration),
+            output_interval: c.number("simulation.output_interval", s.output_interval),
+            integrator,
+        };
+
+        let case = Case {
+            name: raw.name.unwrap_or_else(|| defaults::NAME.to_string()),
+            riser,
+            ends,
+            sea,
+            waves,
+            current,
+            seabed,
+            contents,
+            simulation,
+        };
+        let is_given = |key: &str| given.iter().any(|g| g == key);
+        if let Err(invalid) = case.validate() {
+            for p in invalid {
+                let given = is_given(&p.key);
+                // With keys missing, a problem of a default is most likely a consequence
+                // (a sea depth taken from a missing pin, say): leave it out.
+                if c.missing.contains(&p.key) || (!c.missing.is_empty() && !given) {
+                    continue;
+                }
+                c.problems.push(Problem {
+                    value: Some(if given {
+                        p.value
+                    } else {
+                        format!("{} (default)", p.value)
+                    }),
+                    message: format!("expected {}", p.expected),
+                    key: p.key,
+                    location: Location::Unknown,
+                });
+            }
+        }
+        if c.problems.is_empty() {
+            Ok(case)
+        } else {
+            Err(c.problems)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn load(text: &str, overrides: &[&str]) -> Result<LoadedCase, CaseError> {
+        let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+        load_case_str(text, "test.toml", &overrides)
+    }
+
+    fn error(text: &str, overrides: &[&str]) -> CaseError {
+        match load(text, overrides) {
+            Ok(_) => panic!("expected an error"),
+            Err(e) => e,
+        }
+    }
+
+    /// The default text with `old` replaced by `new` (which must occur once).
+    fn edit(old: &str, new: &str) -> String {
+        let text = default_case_text();
+        assert_eq!(text.matches(old).count(), 1, "`{old}` must occur once");
+        text.replace(old, new)
+    }
+
+    /// 1-based line of the first line of `text` that starts with `needle`.
+    fn line(text: &str, needle: &str) -> usize {
+        text.lines()
+            .position(|l| l.starts_with(needle))
+            .unwrap_or_else(|| panic!("no line starts with `{needle}`"))
+            + 1
+    }
+
+    /// Asserts that the message contains every piece.
+    fn assert_has(message: &str, pieces: &[&str]) {
+        for piece in pieces {
+            assert!(message.contains(piece), "`{piece}` not in:\n{message}");
+        }
+    }
+
+    const MINIMAL: &str = r#"
+[riser]
+length = 1400
+elements = 80
+outer_diameter = 0.396
+inner_diameter = 0.305
+mass_per_length = 165
+axial_stiffness = 5e8
+bending_stiffness = 1.208e5
+
+[ends]
+bottom = [0, -555]
+top = [1200, -5]
+
+[simulation]
+duration = 400
+output_interval = 0.1
+"#;
+
+    #[test]
+    fn default_case_loads_as_the_papers_riser() {
+        let loaded = load_case_str(default_case_text(), "default.toml", &[]).unwrap();
+        let expected = Case {
+            name: "Pollio & Mossa (paper Table 1), empty riser, regular wave".to_string(),
+            riser: Riser {
+                length: 1400.0,
+                elements: 80,
+                outer_diameter: 0.396,
+                inner_diameter: 0.305,
+                mass_per_length: 165.0,
+                axial_stiffness: 5e8,
+                bending_stiffness: 1.208e5,
+                poisson_ratio: 0.5,
+                damping_ratio: 0.2,
+                drag_coefficient: 1.0,
+                added_mass_coefficient: 1.0,
+            },
+            ends: Ends {
+                bottom: Vec2::new(0.0, -555.0),
+                top: Vec2::new(1200.0, -5.0),
+                bottom_motion: None,
+                top_motion: None,
+            },
+            sea: Sea {
+                density: 1024.0,
+                gravity: 9.81,
+                depth: 555.0,
+            },
+            waves: Some(Waves {
+                height: 6.0,
+                period: 10.0,
+                phase: 0.0,
+                theory: WaveTheory::Deep,
+                ramp: 0.0,
+            }),
+            current: None,
+            seabed: None,
+            contents: Contents::None,
+            simulation: Simulation {
+                duration: 400.0,
+                output_interval: 0.1,
+                integrator: Integrator::Rk4 {
+                    time_step: None,
+                    courant: 0.9,
+                },
+            },
+        };
+        let case = &loaded.case;
+        assert_eq!(case.name, expected.name);
+        assert_eq!(case.riser, expected.riser);
+        assert_eq!(case.ends, expected.ends);
+        assert_eq!(case.sea, expected.sea);
+        assert_eq!(case.waves, expected.waves);
+        assert_eq!(case.current, expected.current);
+        assert_eq!(case.seabed, expected.seabed);
+        assert_eq!(case.contents, expected.contents);
+        assert_eq!(case.simulation, expected.simulation);
+        assert_eq!(*case, expected);
+    }
+
+    #[test]
+    fn default_case_documents_every_key() {
+        let text = default_case_text();
+        for (key, _) in KEYS {
+            let leaf = &key[key.rfind('.').map_or(0, |i| i + 1)..];
+            let is_table = expectation(key).starts_with("a table");
+            let documented = text.lines().any(|l| {
+                let l = l.trim_start_matches(['#', ' ']);
+                if is_table {
+                    l == format!("[{key}]")
+                } else {
+                    l.starts_with(&format!("{leaf} = "))
+                }
+            });
+            // The bottom motion takes the keys of the top motion, documented once.
+            assert!(
+                documented || key.starts_with("ends.bottom_motion"),
+                "{key} is not in cases/default.toml"
+            );
+        }
+    }
+
+    #[test]
+    fn minimal_case_fills_in_every_default() {
+        let loaded = load_case_str(MINIMAL, "minimal.toml", &[]).unwrap();
+        let c = &loaded.case;
+        assert_eq!(c.name, "minimal");
+        assert_eq!(c.riser.poisson_ratio, 0.5);
+        assert_eq!(c.riser.damping_ratio, 0.2);
+        assert_eq!(c.riser.drag_coefficient, 1.0);
+        assert_eq!(c.riser.added_mass_coefficient, 1.0);
+        assert_eq!(c.ends.bottom_motion, None);
+        assert_eq!(c.ends.top_motion, None);
+        assert_eq!(
+            c.sea,
+            Sea {
+                density: 1024.0,
+                gravity: 9.81,
+                depth: 555.0
+            }
+        );
+        assert_eq!(c.waves, None);
+        assert_eq!(c.current, None);
+        assert_eq!(c.seabed, None);
+        assert_eq!(c.contents, Contents::None);
+        assert_eq!(
+            c.simulation.integrator,
+            Integrator::Rk4 {
+                time_step: None,
+                courant: 0.9
+            }
+        );
+
+        let text = format!(
+            "{MINIMAL}\n[ends.top_motion]\namplitude = [2, 1]\nperiod = 12\n\
+             [waves]\nheight = 3\nperiod = 9\n[seabed]\n"
+        );
+        let c = load_case_str(&text, "x", &[]).unwrap().case;
+        assert_eq!(c.name, "case");
+        assert_eq!(
+            c.ends.top_motion,
+            Some(HarmonicMotion {
+                amplitude: Vec2::new(2.0, 1.0),
+                period: 12.0,
+                phase: 0.0,
+                ramp: 12.0
+            })
+        );
+        assert_eq!(
+            c.waves,
+            Some(Waves {
+                height: 3.0,
+                period: 9.0,
+                phase: 0.0,
+                theory: WaveTheory::Deep,
+                ramp: 0.0
+            })
+        );
+        assert_eq!(
+            c.seabed,
+            Some(Seabed {
+                depth: 555.0,
+                normal_stiffness: 1e5,
+                normal_damping: 0.0,
+                friction_coefficient: 0.5,
+                friction_velocity: 0.01,
+            })
+        );
+
+        let text = format!("{MINIMAL}integrator = \"dormand-prince\"\n");
+        let c = load_case_str(&text, "x", &[]).unwrap().case;
+        assert_eq!(
+            c.simulation.integrator,
+            Integrator::DormandPrince {
+                rtol: 1e-6,
+                atol: 1e-6,
+                max_step: 0.05
+            }
+        );
+    }
+
+    #[test]
+    fn resolved_case_has_the_defaults_in_the_file_layout() {
+        let text = format!("{MINIMAL}\n[sea]\ndepth = 600\n[seabed]\n");
+        let loaded = load(&text, &[]).unwrap();
+        let r = &loaded.resolved;
+        assert_eq!(r["name"], "test");
+        assert_eq!(r["riser"]["poisson_ratio"], 0.5);
+        assert_eq!(r["riser"]["elements"], 80);
+        assert_eq!(r["ends"]["top"], serde_json::json!([1200.0, -5.0]));
+        assert_eq!(r["sea"]["density"], 1024.0);
+        assert_eq!(r["sea"]["depth"], 600.0);
+        assert_eq!(r["seabed"]["depth"], 600.0);
+        assert_eq!(r["seabed"]["normal_stiffness"], 1e5);
+        assert_eq!(r["contents"]["model"], "none");
+        assert_eq!(r["simulation"]["integrator"], "rk4");
+        assert_eq!(r["simulation"]["courant"], 0.9);
+        assert!(r["simulation"].get("rtol").is_none());
+        assert!(r.get("waves").is_none());
+        assert!(r.get("current").is_none());
+    }
+
+    #[test]
+    fn resolved_case_toml_loads_back_to_the_same_case() {
+        let text = format!(
+            "{MINIMAL}\nintegrator = \"dormand-prince\"\n[ends.bottom_motion]\n\
+             amplitude = [0, 1]\nperiod = 5\n[current]\nprofile = [[0, 1], [-100, 0]]\n\
+             [seabed]\n[waves]\nheight = 0\nperiod = 8\ntheory = \"finite\"\n"
+        );
+        let loaded = load(&text, &[]).unwrap();
+        let again = load(&resolved_case_toml(&loaded), &[]).unwrap();
+        assert_eq!(again, loaded);
+    }
+
+    #[test]
+    fn keys_table_covers_every_field_of_the_case_file() {
+        let text = format!(
+            "{MINIMAL}\n[ends.bottom_motion]\namplitude = [0, 1]\nperiod = 5\n\
+             [ends.top_motion]\namplitude = [0, 1]\nperiod = 5\n[current]\n\
+             profile = [[0, 1]]\n[seabed]\n[waves]\nheight = 1\nperiod = 8\n"
+        );
+        let mut keys = Vec::new();
+        for integrator in ["rk4", "dormand-prince"] {
+            let mut loaded =
+                load(&text, &[&format!("simulation.integrator={integrator}")]).unwrap();
+            if let Integrator::Rk4 { time_step, .. } = &mut loaded.case.simulation.integrator {
+                *time_step = Some(0.01);
+            }
+            let resolved = serde_json::to_value(RawCase::resolved(&loaded.case)).unwrap();
+            json_keys("", &resolved, &mut keys);
+        }
+        let schema: Vec<&str> = KEYS.iter().map(|(k, _)| *k).collect();
+        for key in &keys {
+            assert!(schema.contains(&schema_key(key)), "{key} is not in KEYS");
+        }
+        for key in schema {
+            assert!(
+                keys.iter().any(|k| k == key),
+                "{key} of KEYS is not a field"
+            );
+        }
+    }
+
+    #[test]
+    fn unknown_key_is_refused_with_its_line_and_the_allowed_keys() {
+        let text = edit("length = 1400.0", "lenght = 1400.0");
+        let message = error(&text, &[]).to_string();
+        assert_has(
+            &message,
+            &[
+                &format!("line {}", line(&text, "lenght")),
+                "riser.lenght = 1400.0",
+                "unknown key",
+                "[riser] allows only: length, elements, outer_diameter",
+            ],
+        );
+
+        let text = format!("{MINIMAL}[sesbed]\ndepth = 3\n");
+        let message = error(&text, &[]).to_string();
+        assert_has(
+            &message,
+            &[
+                &format!("line {}", line(&text, "[sesbed]")),
+                "sesbed: unknown section",
+                "[seabed]",
+            ],
+        );
+    }
+
+    #[test]
+    fn wrong_type_is_refused_with_key_value_line_and_unit() {
+        let text = edit("outer_diameter = 0.396", "outer_diameter = \"wide\"");
+        let message = error(&text, &[]).to_string();
+        assert_has(
+            &message,
+            &[
+                &format!("test.toml, line {}", line(&text, "outer_diameter")),
+                "riser.outer_diameter = \"wide\"",
+                "wrong type; expected a number > 0, the outer diameter (m)",
+            ],
+        );
+
+        let text = edit("elements = 80", "elements = 80.5");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[
+                &format!("line {}", line(&text, "elements")),
+                "riser.elements = 80.5",
+                "an integer ≥ 2",
+            ],
+        );
+
+        let text = edit("top = [1200.0, -5.0]", "top = [1200.0]");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[
+                &format!("line {}", line(&text, "top =")),
+                "ends.top = [1200.0]",
+                "[x, y] (m)",
+            ],
+        );
+    }
+
+    #[test]
+    fn missing_keys_are_refused_all_at_once() {
+        let text = edit("mass_per_length = 165.0\n", "")
+            .replace("duration = 400.0\n", "")
+            .replace("bottom = [0.0, -555.0]\n", "");
+        let e = error(&text, &[]);
+        let message = e.to_string();
+        assert_eq!(e.problems().len(), 3, "{message}");
+        assert_has(
+            &message,
+            &[
+                "test.toml: 3 problems",
+                &format!(
+                    "line {}: riser.mass_per_length: missing; expected a number > 0",
+                    line(&text, "[riser]")
+                ),
+                &format!("line {}: ends.bottom: missing", line(&text, "[ends]")),
+                &format!(
+                    "line {}: simulation.duration: missing",
+                    line(&text, "[simulation]")
+                ),
+                "(kg/m)",
+            ],
+        );
+
+        let text = MINIMAL.replace("[ends]\nbottom = [0, -555]\ntop = [1200, -5]\n", "");
+        let message = error(&text, &[]).to_string();
+        assert_has(&message, &["ends.bottom: missing", "ends.top: missing"]);
+
+        let text = format!("{MINIMAL}[waves]\nheight = 2\n");
+        let message = error(&text, &[]).to_string();
+        assert_has(
+            &message,
+            &[&format!(
+                "line {}: waves.period: missing",
+                line(&text, "[waves]")
+            )],
+        );
+    }
+
+    #[test]
+    fn unknown_enum_values_are_refused_with_the_allowed_ones() {
+        let text = edit("integrator = \"rk4\"", "integrator = \"euler\"");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[
+                &format!("line {}", line(&text, "integrator")),
+                "simulation.integrator = \"euler\"",
+                "unknown value; expected one of \"rk4\", \"dormand-prince\"",
+            ],
+        );
+        let text = edit("theory = \"deep\"", "theory = \"shallow\"");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[
+                &format!("line {}", line(&text, "theory")),
+                "waves.theory = \"shallow\"",
+                "one of \"deep\", \"finite\"",
+            ],
+        );
+        let text = edit("model = \"none\"", "model = \"slug\"");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[
+                &format!("line {}", line(&text, "model")),
+                "contents.model = \"slug\"",
+                "one of \"none\"",
+            ],
+        );
+    }
+
+    #[test]
+    fn nan_is_refused_with_its_line() {
+        let text = edit("length = 1400.0", "length = nan");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[
+                &format!("test.toml, line {}", line(&text, "length")),
+                "riser.length = NaN: expected a finite number > 0 (m)",
+            ],
+        );
+    }
+
+    #[test]
+    fn inner_diameter_not_below_outer_is_refused() {
+        let text = edit("inner_diameter = 0.305", "inner_diameter = 0.5");
+        let e = error(&text, &[]);
+        assert_eq!(e.problems().len(), 1);
+        assert_has(
+            &e.to_string(),
+            &[
+                &format!("line {}", line(&text, "inner_diameter")),
+                "riser.inner_diameter = 0.5",
+                "below riser.outer_diameter = 0.396 (m)",
+            ],
+        );
+    }
+
+    #[test]
+    fn riser_shorter_than_the_pin_distance_is_refused() {
+        let text = edit("length = 1400.0", "length = 1000.0");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[
+                &format!("line {}", line(&text, "length")),
+                "riser.length = 1000",
+                "more than the distance between the pins, 1320.037878 m",
+            ],
+        );
+    }
+
+    #[test]
+    fn zero_elements_and_negative_length_are_refused() {
+        let text = edit("elements = 80", "elements = 0");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[
+                &format!("line {}", line(&text, "elements")),
+                "riser.elements = 0: expected an integer ≥ 2",
+            ],
+        );
+        let text = edit("elements = 80", "elements = -3");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[
+                &format!("line {}", line(&text, "elements")),
+                "riser.elements = -3",
+            ],
+        );
+        let text = edit("length = 1400.0", "length = -1400.0");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[
+                &format!("line {}", line(&text, "length")),
+                "riser.length = -1400: expected a finite number > 0 (m)",
+            ],
+        );
+    }
+
+    #[test]
+    fn key_of_the_other_integrator_is_refused() {
+        let text = edit("# time_step = 0.001", "time_step = 0.001")
+            .replace("# courant = 0.9", "courant = 0.9");
+        let e = error(&text, &["simulation.integrator=dormand-prince"]);
+        let message = e.to_string();
+        assert_has(
+            &message,
+            &[
+                &format!("line {}", line(&text, "time_step")),
+                "simulation.time_step = 0.001: applies only to integrator = \"rk4\"",
+                &format!("line {}", line(&text, "courant")),
+                "simulation.courant = 0.9: applies only to integrator = \"rk4\"",
+            ],
+        );
+        assert_eq!(e.problems().len(), 2);
+
+        let text = format!("{MINIMAL}rtol = 1e-3\n");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[
+                &format!("line {}", line(&text, "rtol")),
+                "simulation.rtol = 0.001: applies only to integrator = \"dormand-prince\"",
+            ],
+        );
+
+        // The default case leaves the integrators' keys commented out: it switches.
+        let loaded = load(
+            default_case_text(),
+            &["simulation.integrator=dormand-prince"],
+        );
+        assert!(matches!(
+            loaded.unwrap().case.simulation.integrator,
+            Integrator::DormandPrince { .. }
+        ));
+    }
+
+    #[test]
+    fn every_invalid_parameter_is_reported_at_once() {
+        let text = edit("inner_diameter = 0.305", "inner_diameter = 0.5")
+            .replace("density = 1024.0", "density = -1.0")
+            .replace("period = 10.0", "period = 0")
+            .replace("output_interval = 0.1", "output_interval = 500.0");
+        let e = error(&text, &[]);
+        let message = e.to_string();
+        assert_eq!(e.problems().len(), 4, "{message}");
+        assert_has(
+            &message,
+            &[
+                "test.toml: 4 problems in the case:",
+                &format!(
+                    "line {}: riser.inner_diameter = 0.5",
+                    line(&text, "inner_diameter")
+                ),
+                &format!("line {}: sea.density = -1", line(&text, "density")),
+                &format!("line {}: waves.period = 0", line(&text, "period = 0")),
+                &format!(
+                    "line {}: simulation.output_interval = 500",
+                    line(&text, "output_interval")
+                ),
+            ],
+        );
+        // In the order of the file.
+        let lines: Vec<usize> = e
+            .problems()
+            .iter()
+            .map(|p| match p.location {
+                Location::Line { line, .. } => line,
+                _ => panic!("{p} has no line"),
+            })
+            .collect();
+        assert!(lines.windows(2).all(|w| w[0] <= w[1]), "{lines:?}");
+    }
+
+    #[test]
+    fn overrides_change_and_create_keys() {
+        let text = default_case_text();
+        let c = load(
+            text,
+            &[
+                "waves.height=0",
+                "simulation.integrator=dormand-prince",
+                "simulation.courant=",
+                "ends.top=[1100,-5]",
+                "seabed.depth=555",
+                "name=a case with spaces",
+            ],
+        );
+        // `simulation.courant=` sets the rk4 key to "" (a string): a wrong type.
+        assert_has(
+            &c.unwrap_err().to_string(),
+            &[
+                "override `simulation.courant=`",
+                "simulation.courant = : wrong type",
+            ],
+        );
+
+        let loaded = load(
+            text,
+            &[
+                "waves.height=0",
+                "simulation.integrator=dormand-prince",
+                "simulation.courant=0.5",
+                "simulation.max_step = 0.01",
+                "ends.top=[1100,-5]",
+                "seabed.depth=555",
+                "name=a case with spaces",
+            ],
+        );
+        // courant belongs to rk4.
+        let message = loaded.unwrap_err().to_string();
+        assert_has(
+            &message,
+            &["override `simulation.courant=0.5`: simulation.courant = 0.5: applies only"],
+        );
+
+        let loaded = load(
+            text,
+            &[
+                "waves.height=0",
+                "simulation.integrator=dormand-prince",
+                "simulation.max_step = 0.01",
+                "ends.top=[1100,-5]",
+                "seabed.depth=555",
+                "name=a case with spaces",
+            ],
+        )
+        .unwrap();
+        let c = &loaded.case;
+        assert_eq!(c.waves.as_ref().unwrap().height, 0.0);
+        assert_eq!(
+            c.simulation.integrator,
+            Integrator::DormandPrince {
+                rtol: 1e-6,
+                atol: 1e-6,
+                max_step: 0.01
+            }
+        );
+        assert_eq!(c.ends.top, Vec2::new(1100.0, -5.0));
+        assert_eq!(c.seabed.as_ref().unwrap().depth, 555.0);
+        assert_eq!(c.seabed.as_ref().unwrap().friction_coefficient, 0.5);
+        assert_eq!(c.name, "a case with spaces");
+        assert_eq!(loaded.resolved["seabed"]["normal_stiffness"], 1e5);
+    }
+
+    #[test]
+    fn problems_from_overrides_name_the_override() {
+        let text = default_case_text();
+        assert_has(
+            &error(text, &["riser.length=-5"]).to_string(),
+            &[
+                "test.toml: 2 problems",
+                "override `riser.length=-5`: riser.length = -5: expected a finite number > 0 (m)",
+                "override `riser.length=-5`: riser.length = -5: expected more than the distance",
+            ],
+        );
+        assert_has(
+            &error(text, &["riser.colour=red"]).to_string(),
+            &["override `riser.colour=red`: riser.colour = red: unknown key; [riser] allows only"],
+        );
+        assert_has(
+            &error(text, &["waves.theory=shallow"]).to_string(),
+            &["override `waves.theory=shallow`: waves.theory = shallow: unknown value"],
+        );
+        // A section created by an override, with a required key missing.
+        assert_has(
+            &error(text, &["ends.top_motion.period=5"]).to_string(),
+            &["override `ends.top_motion.period=5`: ends.top_motion.amplitude: missing"],
+        );
+    }
+
+    #[test]
+    fn malformed_overrides_are_refused() {
+        for (o, reason) in [
+            ("waves.height", "no `=`"),
+            ("=3", "empty key"),
+            (" =3", "empty key"),
+            ("waves..height=1", "empty part"),
+            ("waves.he ight=1", "not a bare TOML key"),
+            ("name.first=1", "`name` is string, not a table"),
+        ] {
+            let e = error(default_case_text(), &[o]);
+            assert!(matches!(e, CaseError::Override { .. }), "{o}: {e}");
+            assert_has(
+                &e.to_string(),
+                &[&format!("malformed override `{o}`"), reason],
+            );
+        }
+    }
+
+    #[test]
+    fn toml_syntax_error_gives_its_line() {
+        let text = edit("elements = 80", "elements = = 80");
+        let e = error(&text, &[]);
+        assert!(matches!(e, CaseError::Syntax { .. }), "{e}");
+        assert_has(
+            &e.to_string(),
+            &[&format!(
+                "test.toml, line {}: invalid TOML",
+                line(&text, "elements")
+            )],
+        );
+    }
+
+    #[test]
+    fn case_file_is_read_and_named_after_the_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("deep-riser.toml");
+        std::fs::write(&path, MINIMAL).unwrap();
+        let loaded =
+            load_case_file(&path, &["waves.height=1".into(), "waves.period=7".into()]).unwrap();
+        assert_eq!(loaded.case.name, "deep-riser");
+        assert_eq!(loaded.case.waves.unwrap().period, 7.0);
+
+        let e = load_case_file(&dir.path().join("absent.toml"), &[]).unwrap_err();
+        assert!(matches!(e, CaseError::Read { .. }));
+        assert_has(&e.to_string(), &["cannot read case file", "absent.toml"]);
+    }
+
+    #[test]
+    fn diagnostic_labels_point_at_the_values() {
+        let text = edit("inner_diameter = 0.305", "inner_diameter = 0.5");
+        let e = error(&text, &[]);
+        let labels: Vec<LabeledSpan> = miette::Diagnostic::labels(&e).unwrap().collect();
+        assert_eq!(labels.len(), 1);
+        let span = labels[0].inner();
+        assert_eq!(&text[span.offset()..span.offset() + span.len()], "0.5");
+    }
+}

@@ -1,0 +1,172 @@
+//! `timeseries.csv`: the end tensions and pin reactions, one row per output time.
+//!
+//! A header row, then one row per sample in time order (the first is t = 0), with
+//! the columns of [`COLUMNS`], SI units (s, N). Numbers are written in Rust's
+//! shortest round-trip form (see [`format_f64`]), so every value reads back
+//! bit-for-bit with any correctly rounding decimal parser (Python's `float`,
+//! `numpy.loadtxt`, Rust's `str::parse`).
+
+use std::fmt::Write as _;
+use std::io::{self, Write};
+use std::path::Path;
+
+use riserdyn::output::Sample;
+
+use super::atomic::{with_path, AtomicFile};
+
+/// File name of the time series in a results directory.
+pub const FILE_NAME: &str = "timeseries.csv";
+
+/// The header row, in column order: time (s), then forces (N).
+pub const COLUMNS: [&str; 9] = [
+    "time",
+    "top_tension_effective",
+    "bottom_tension_effective",
+    "top_tension_wall",
+    "bottom_tension_wall",
+    "top_reaction_x",
+    "top_reaction_y",
+    "bottom_reaction_x",
+    "bottom_reaction_y",
+];
+
+/// Appends `x` in the shortest form that parses back to the same `f64`: plain decimal
+/// (`{}`) for 0 and 1e-5 <= |x| < 1e16, exponent form (`{:e}`, e.g. `1.5e-7`)
+/// outside that range, where `{}` would print long runs of zeros. Non-finite values
+/// print as `NaN`, `inf`, `-inf`.
+pub fn format_f64(out: &mut String, x: f64) {
+    let a = x.abs();
+    // `write!` into a String cannot fail.
+    if x == 0.0 || !x.is_finite() || (1e-5..1e16).contains(&a) {
+        let _ = write!(out, "{x}");
+    } else {
+        let _ = write!(out, "{x:e}");
+    }
+}
+
+/// Writes `timeseries.csv` row by row, atomically (see [`AtomicFile`]).
+#[derive(Debug)]
+pub struct TimeSeriesCsv {
+    file: AtomicFile,
+    line: String,
+    rows: usize,
+    failed: bool,
+}
+
+impl TimeSeriesCsv {
+    /// Starts the file `path` (written as `.NAME.partial` until [`finish`](Self::finish))
+    /// with its header row.
+    pub fn create(path: &Path) -> io::Result<Self> {
+        let mut file = AtomicFile::create(path)?;
+        let header = COLUMNS.join(",") + "\n";
+        file.write_all(header.as_bytes())
+            .map_err(|e| with_path(file.temp_path(), e))?;
+        Ok(Self {
+            file,
+            line: String::with_capacity(256),
+            rows: 0,
+            failed: false,
+        })
+    }
+
+    /// Appends one row. After an I/O error the writer refuses further writes and
+    /// [`finish`](Self::finish), leaving only the partial file.
+    pub fn write(&mut self, s: &Sample<'_>) -> io::Result<()> {
+        if self.failed {
+            return Err(io::Error::other(format!(
+                "{}: an earlier write failed",
+                self.file.temp_path().display()
+            )));
+        }
+        if s.tension_effective.is_empty() || s.tension_wall.is_empty() {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidInput,
+                format!(
+                    "{}: sample at t = {} has no elements",
+                    self.file.temp_path().display(),
+                    s.time
+                ),
+            ));
+        }
+        let values = [
+            s.time,
+            s.top_tension_effective(),
+            s.bottom_tension_effective(),
+            s.top_tension_wall(),
+            s.bottom_tension_wall(),
+            s.top_reaction.x,
+            s.top_reaction.y,
+            s.bottom_reaction.x,
+            s.bottom_reaction.y,
+        ];
+        self.line.clear();
+        for (i, v) in values.into_iter().enumerate() {
+            if i > 0 {
+                self.line.push(',');
+            }
+            format_f64(&mut self.line, v);
+        }
+        self.line.push('\n');
+        if let Err(e) = self.file.write_all(self.line.as_bytes()) {
+            self.failed = true;
+            return Err(with_path(self.file.temp_path(), e));
+        }
+        self.rows += 1;
+        Ok(())
+    }
+
+    /// Number of data rows written.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// Flushes, fsyncs and renames the file to its final name.
+    pub fn finish(self) -> io::Result<()> {
+        if self.failed {
+            return Err(io::Error::other(format!(
+                "{}: an earlier write failed, file left incomplete",
+                self.file.temp_path().display()
+            )));
+        }
+        self.file.commit()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn results_csv_numbers_round_trip() {
+        let xs = [
+            0.0,
+            -0.0,
+            1.0,
+            0.1,
+            -2.5e6,
+            1.0 / 3.0,
+            1e-5,
+            9.999999999999999e-6,
+            1e16,
+            123456789012345.67,
+            f64::MIN_POSITIVE,
+            5e-324,
+            f64::MAX,
+            -f64::MAX,
+            f64::EPSILON,
+        ];
+        for x in xs {
+            let mut s = String::new();
+            format_f64(&mut s, x);
+            let y: f64 = s.parse().unwrap();
+            assert_eq!(x.to_bits(), y.to_bits(), "{x:e} -> {s}");
+            assert!(s.len() <= 24, "{s}");
+        }
+        let mut s = String::new();
+        format_f64(&mut s, 1e-7);
+        assert_eq!(s, "1e-7");
+        s.clear();
+        format_f64(&mut s, 1500.25);
+        assert_eq!(s, "1500.25");
+    }
+}

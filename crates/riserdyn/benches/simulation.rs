@@ -1,0 +1,67 @@
+//! Speed of the simulator: `cargo bench -p riserdyn --bench simulation`.
+//!
+//! * `default_case_400s`: the embedded default case (the paper's empty riser in its
+//!   wave, 400 s simulated, RK4 at its default step, output every 0.1 s) on one thread,
+//!   samples discarded: what the solver costs, without file output.
+//! * `default_case_400s_dormand_prince`: the same with the adaptive integrator at its
+//!   default tolerances.
+//! * `force_evaluation`: one evaluation of every load on the 80-element riser.
+
+use riserdyn::assembly::Workspace;
+use riserdyn::model::Integrator;
+use riserdyn::output::{RecordError, Recorder, Sample};
+use riserdyn::{Simulation, Vec2};
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+struct Discard;
+
+impl Recorder for Discard {
+    fn record(&mut self, s: &Sample<'_>) -> Result<(), RecordError> {
+        divan::black_box(s.top_tension_effective());
+        Ok(())
+    }
+}
+
+fn main() {
+    let sim = Simulation::new(&common::paper_case()).unwrap();
+    let report = sim.run(&mut Discard).unwrap();
+    eprintln!(
+        "default case (rk4): {:?}, time step {:?} s",
+        report.statistics, report.time_step
+    );
+    divan::main();
+}
+
+#[divan::bench(sample_count = 5, sample_size = 1)]
+fn default_case_400s(bencher: divan::Bencher) {
+    let sim = Simulation::new(&common::paper_case()).unwrap();
+    bencher.bench_local(|| sim.run(&mut Discard).unwrap());
+}
+
+#[divan::bench(sample_count = 3, sample_size = 1)]
+fn default_case_400s_dormand_prince(bencher: divan::Bencher) {
+    let mut case = common::paper_case();
+    case.simulation.integrator = Integrator::DormandPrince {
+        rtol: 1e-6,
+        atol: 1e-6,
+        max_step: 0.05,
+    };
+    let sim = Simulation::new(&case).unwrap();
+    let report = sim.run(&mut Discard).unwrap();
+    eprintln!("default case (dormand-prince): {:?}", report.statistics);
+    bencher.bench_local(|| sim.run(&mut Discard).unwrap());
+}
+
+#[divan::bench]
+fn force_evaluation(bencher: divan::Bencher) {
+    let sim = Simulation::new(&common::paper_case()).unwrap();
+    let pos = sim.initial_positions().to_vec();
+    let vel = vec![Vec2::new(0.01, -0.02); pos.len()];
+    let mut ws = Workspace::new(pos.len() - 1);
+    bencher.bench_local(|| {
+        sim.system()
+            .evaluate(divan::black_box(3.7), &pos, &vel, &mut ws)
+    });
+}
