@@ -116,6 +116,7 @@ fn load(case: Option<&Path>, overrides: &[String]) -> Result<LoadedCase, Failure
 fn check(case: &Path, overrides: &[String]) -> Result<(), Failure> {
     let loaded = load(Some(case), overrides)?;
     let sim = Simulation::new(&loaded.case).map_err(input)?;
+    warn(&sim);
     let c = sim.catenary();
     println!(
         "{}: valid. Initial catenary: horizontal tension {:.1} kN, top {:.1} kN, bottom {:.1} kN, laid length {:.1} m.",
@@ -145,9 +146,17 @@ fn init(path: &Path, force: bool) -> Result<(), Failure> {
     Ok(())
 }
 
+/// Prints the simulation's warnings to stderr.
+fn warn(sim: &Simulation) {
+    for w in sim.warnings() {
+        eprintln!("warning: {w}");
+    }
+}
+
 fn run(case: Option<&Path>, out: &Path, overrides: &[String], quiet: bool) -> Result<(), Failure> {
     let loaded = load(case, overrides)?;
     let sim = Simulation::new(&loaded.case).map_err(input)?;
+    warn(&sim);
     let times = sim.output_times();
     let layout = ResultsLayout {
         case_name: loaded.case.name.clone(),
@@ -208,6 +217,7 @@ fn summary(
         "version": env!("CARGO_PKG_VERSION"),
         "status": status,
         "error": error,
+        "warnings": sim.warnings(),
         "case": loaded.resolved,
         "wall_time_s": wall,
         "steps": report.statistics.steps,

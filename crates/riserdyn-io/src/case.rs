@@ -7,10 +7,10 @@
 //!    that mirror the file one to one (`deny_unknown_fields` everywhere, every key
 //!    optional so that every missing key can be reported together).
 //! 2. **Validated.** `TryFrom<RawCase> for Case` fills in the defaults, checks the
-//!    required keys and the integrator's keys, and runs [`Case::validate`]. Every
-//!    problem found comes back at once, each with its dotted key, the value as written,
-//!    what is expected (with the unit) and where it was written: a line of the file or
-//!    an override.
+//!    required keys, the integrator's keys and the contents model's keys, and runs
+//!    [`Case::validate`]. Every problem found comes back at once, each with its dotted
+//!    key, the value as written, what is expected (with the unit) and where it was
+//!    written: a line of the file or an override.
 //!
 //! The format is the one of `cases/default.toml` ([`default_case_text`]), which
 //! documents every key with its unit, default and valid range. The default of `name`
@@ -26,8 +26,8 @@ use std::sync::Arc;
 
 use miette::{LabeledSpan, NamedSource, SourceSpan};
 use riserdyn::model::{
-    Case, Contents, Current, Ends, HarmonicMotion, Integrator, Riser, Sea, Seabed, Simulation,
-    WaveTheory, Waves,
+    Case, Contents, Current, Ends, Flow, HarmonicMotion, Integrator, Riser, Sea, Seabed,
+    Simulation, SlugModel, WaveTheory, Waves,
 };
 use riserdyn::Vec2;
 use serde::{Deserialize, Serialize};
@@ -62,6 +62,28 @@ pub mod defaults {
     pub const SEABED_FRICTION_COEFFICIENT: f64 = 0.5;
     /// `seabed.friction_velocity`, m/s.
     pub const SEABED_FRICTION_VELOCITY: f64 = 0.01;
+    /// `contents.liquid_density` (slug), kg/m³, paper section 4.
+    pub const LIQUID_DENSITY: f64 = 900.0;
+    /// `contents.gas_density` (slug), kg/m³, paper section 4.
+    pub const GAS_DENSITY: f64 = 500.0;
+    /// `contents.slug_wavelength_min` (slug, inclination), m: 8 D_i (eq. 27), the
+    /// shortest wavelength of Table 2 (MODEL-NOTES 2.2).
+    pub const SLUG_WAVELENGTH_MIN: f64 = 2.44;
+    /// `contents.slug_wavelength_max` (slug, inclination), m: the longest wavelength of
+    /// Table 2 (MODEL-NOTES 2.2).
+    pub const SLUG_WAVELENGTH_MAX: f64 = 10.5;
+    /// `contents.velocity` (steady, slug), U_m, m/s, paper section 4.
+    pub const FLOW_VELOCITY: f64 = 6.0;
+    /// `contents.inlet_overpressure` (steady, slug), Pa, paper section 4.
+    pub const INLET_OVERPRESSURE: f64 = 1e6;
+    /// `contents.roughness` (steady, slug), m: commercial steel (MODEL-NOTES 2.1).
+    pub const ROUGHNESS: f64 = 4.5e-5;
+    /// `contents.in_inertia` (steady, slug): the contents move with the pipe
+    /// (MODEL-NOTES 2.4); the paper's variant is `false`.
+    pub const IN_INERTIA: bool = true;
+    /// `contents.coriolis` (steady, slug): no Coriolis-type force, as in the paper
+    /// (MODEL-NOTES 2.3).
+    pub const CORIOLIS: bool = false;
     /// `simulation.rtol` (dormand-prince).
     pub const RTOL: f64 = 1e-6;
     /// `simulation.atol` (dormand-prince), m and m/s.
@@ -86,7 +108,9 @@ pub struct LoadedCase {
     pub case: Case,
     /// Every key of the case, defaults filled in, in the layout of the case file (for
     /// `summary.json`). Absent optional sections stay absent; so does `simulation.time_step`
-    /// when rk4 takes its step from the stability limit.
+    /// when rk4 takes its step from the stability limit, and so do
+    /// `contents.inclination_min` and `contents.inclination_max` when they come from the
+    /// initial shape. `[contents]` has only the keys of its model.
     pub resolved: serde_json::Value,
 }
 
@@ -98,6 +122,14 @@ pub fn default_case_text() -> &'static str {
 
 /// Loads a case from TOML text. `origin` names the text in messages (a file name);
 /// `overrides` are `KEY=VALUE` strings applied to the document before it is read.
+///
+/// An override of `contents.model` or `contents.slug_model` that changes the text's
+/// contents model replaces it together with its keys: the keys of `[contents]` written
+/// in the text that do not apply to the new model are left out (so
+/// `contents.model=steady` with `contents.density=700` works on `cases/default.toml`
+/// and its `slug_wavelength`). Otherwise a key of `[contents]` that does not apply to
+/// the chosen model is an error, as is one set by an override, and as are the keys of
+/// the integrator not chosen.
 pub fn load_case_str(
     text: &str,
     origin: &str,
@@ -119,10 +151,12 @@ pub fn load_case_str(
             span: span.into(),
         }
     })?;
+    let file_contents = ContentsChoice::of_document(document.get_ref());
     let mut set_by = Vec::new();
     for (index, o) in overrides.iter().enumerate() {
         o.apply(document.get_mut(), index, &mut set_by)?;
     }
+    drop_replaced_contents_keys(document.get_mut(), file_contents, &set_by);
     let locator = Locator::new(text, document.get_ref(), &overrides, set_by);
     let invalid = |problems: Vec<Problem>| invalid(origin, text, problems);
 
@@ -402,7 +436,67 @@ const KEYS: &[(&str, &str)] = &[
     ("seabed.friction_coefficient", "a number ≥ 0 (-)"),
     ("seabed.friction_velocity", "a number > 0 (m/s)"),
     ("contents", "a table [contents]"),
-    ("contents.model", "one of \"none\""),
+    ("contents.model", "one of \"none\", \"steady\", \"slug\""),
+    (
+        "contents.density",
+        "a number > 0, the density of the contents (kg/m^3) (model = \"steady\")",
+    ),
+    (
+        "contents.liquid_density",
+        "a number > 0 above contents.gas_density (kg/m^3) (model = \"slug\")",
+    ),
+    (
+        "contents.gas_density",
+        "a number ≥ 0 below contents.liquid_density (kg/m^3) (model = \"slug\")",
+    ),
+    (
+        "contents.slug_model",
+        "one of \"constant\", \"inclination\" (model = \"slug\")",
+    ),
+    (
+        "contents.slug_wavelength",
+        "a number > 0, the slug wavelength (m) (slug_model = \"constant\")",
+    ),
+    (
+        "contents.slug_wavelength_min",
+        "a number > 0, the wavelength at the steepest inclination (m) \
+         (slug_model = \"inclination\")",
+    ),
+    (
+        "contents.slug_wavelength_max",
+        "a number above contents.slug_wavelength_min, the wavelength at the flattest \
+         inclination (m) (slug_model = \"inclination\")",
+    ),
+    (
+        "contents.inclination_min",
+        "an angle in [-pi/2, pi/2] (rad) (slug_model = \"inclination\")",
+    ),
+    (
+        "contents.inclination_max",
+        "an angle in [-pi/2, pi/2] above contents.inclination_min (rad) \
+         (slug_model = \"inclination\")",
+    ),
+    (
+        "contents.velocity",
+        "a number ≥ 0, the mean velocity U_m (m/s) (model = \"steady\" or \"slug\")",
+    ),
+    (
+        "contents.inlet_overpressure",
+        "a finite number, the pressure over the external one at the lower pin (Pa) \
+         (model = \"steady\" or \"slug\")",
+    ),
+    (
+        "contents.roughness",
+        "a number ≥ 0, the bore's sand roughness (m) (model = \"steady\" or \"slug\")",
+    ),
+    (
+        "contents.in_inertia",
+        "true or false (model = \"steady\" or \"slug\")",
+    ),
+    (
+        "contents.coriolis",
+        "true or false (model = \"steady\" or \"slug\")",
+    ),
     ("simulation", "a table [simulation]"),
     ("simulation.duration", "a number > 0 (s)"),
     (
@@ -868,12 +962,228 @@ struct RawSeabed {
 struct RawContents {
     #[serde(skip_serializing_if = "Option::is_none")]
     model: Option<RawContentsModel>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    density: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    liquid_density: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    gas_density: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    slug_model: Option<RawSlugModel>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    slug_wavelength: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    slug_wavelength_min: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    slug_wavelength_max: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    inclination_min: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    inclination_max: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    velocity: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    inlet_overpressure: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    roughness: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    in_inertia: Option<bool>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    coriolis: Option<bool>,
 }
 
-#[derive(Clone, Copy, Debug, Deserialize, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "kebab-case")]
 enum RawContentsModel {
     None,
+    Steady,
+    Slug,
+}
+
+impl RawContentsModel {
+    const ALL: [Self; 3] = [Self::None, Self::Steady, Self::Slug];
+
+    fn name(self) -> &'static str {
+        match self {
+            RawContentsModel::None => "none",
+            RawContentsModel::Steady => "steady",
+            RawContentsModel::Slug => "slug",
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+enum RawSlugModel {
+    Constant,
+    Inclination,
+}
+
+impl RawSlugModel {
+    const ALL: [Self; 2] = [Self::Constant, Self::Inclination];
+
+    fn name(self) -> &'static str {
+        match self {
+            RawSlugModel::Constant => "constant",
+            RawSlugModel::Inclination => "inclination",
+        }
+    }
+}
+
+/// The contents model of a case: `contents.model` and, for slugs, `contents.slug_model`
+/// (defaults filled in).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct ContentsChoice {
+    model: RawContentsModel,
+    slug_model: RawSlugModel,
+}
+
+impl ContentsChoice {
+    fn new(model: Option<RawContentsModel>, slug_model: Option<RawSlugModel>) -> Self {
+        Self {
+            model: model.unwrap_or(RawContentsModel::None),
+            slug_model: slug_model.unwrap_or(RawSlugModel::Constant),
+        }
+    }
+
+    /// The choice written in a document; `None` when `contents.model` or
+    /// `contents.slug_model` is not one of the names (serde reports it).
+    fn of_document(document: &DeTable<'_>) -> Option<Self> {
+        let Some(contents) = document.get("contents") else {
+            return Some(Self::new(None, None));
+        };
+        let DeValue::Table(contents) = contents.get_ref() else {
+            return None;
+        };
+        let name = |key: &str| match contents.get(key).map(Spanned::get_ref) {
+            None => Some(None),
+            Some(DeValue::String(s)) => Some(Some(s.as_ref())),
+            Some(_) => None,
+        };
+        let model = match name("model")? {
+            None => None,
+            Some(n) => Some(*RawContentsModel::ALL.iter().find(|m| m.name() == n)?),
+        };
+        let slug_model = match name("slug_model")? {
+            None => None,
+            Some(n) => Some(*RawSlugModel::ALL.iter().find(|m| m.name() == n)?),
+        };
+        Some(Self::new(model, slug_model))
+    }
+
+    /// `model = "slug" with slug_model = "constant"`, `model = "steady"`, …
+    fn describe(self) -> String {
+        match self.model {
+            RawContentsModel::Slug => format!(
+                "model = \"slug\" with slug_model = \"{}\"",
+                self.slug_model.name()
+            ),
+            m => format!("model = \"{}\"", m.name()),
+        }
+    }
+}
+
+/// Which contents models a key of `[contents]` applies to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum ContentsOwner {
+    /// `model` itself.
+    Every,
+    Steady,
+    Slug,
+    /// The flow: steady and slug.
+    Flowing,
+    /// Slug with this slug model.
+    SlugModel(RawSlugModel),
+}
+
+impl ContentsOwner {
+    /// The owner of `key` of `[contents]` (`None` for an unknown key).
+    fn of(key: &str) -> Option<Self> {
+        Some(match key {
+            "model" => Self::Every,
+            "density" => Self::Steady,
+            "liquid_density" | "gas_density" | "slug_model" => Self::Slug,
+            "slug_wavelength" => Self::SlugModel(RawSlugModel::Constant),
+            "slug_wavelength_min"
+            | "slug_wavelength_max"
+            | "inclination_min"
+            | "inclination_max" => Self::SlugModel(RawSlugModel::Inclination),
+            "velocity" | "inlet_overpressure" | "roughness" | "in_inertia" | "coriolis" => {
+                Self::Flowing
+            }
+            _ => return None,
+        })
+    }
+
+    fn applies(self, choice: ContentsChoice) -> bool {
+        use RawContentsModel as M;
+        match self {
+            Self::Every => true,
+            Self::Steady => choice.model == M::Steady,
+            Self::Slug => choice.model == M::Slug,
+            Self::Flowing => choice.model != M::None,
+            Self::SlugModel(s) => choice.model == M::Slug && choice.slug_model == s,
+        }
+    }
+
+    /// What the key applies to, and the key that switches to it.
+    fn describe(self, choice: ContentsChoice) -> (String, &'static str) {
+        match self {
+            Self::Every => ("every model".to_string(), "contents.model"),
+            Self::Slug => ("model = \"slug\"".to_string(), "contents.model"),
+            Self::Steady => ("model = \"steady\"".to_string(), "contents.model"),
+            Self::Flowing => (
+                "model = \"steady\" or \"slug\"".to_string(),
+                "contents.model",
+            ),
+            Self::SlugModel(s) => (
+                format!("model = \"slug\" with slug_model = \"{}\"", s.name()),
+                if choice.model == RawContentsModel::Slug {
+                    "contents.slug_model"
+                } else {
+                    "contents.model"
+                },
+            ),
+        }
+    }
+}
+
+/// When the overrides change the contents model of the file (`file`), drops from
+/// `document` the keys of `[contents]` written in the file that do not apply to the
+/// model chosen: an override of `contents.model` or `contents.slug_model` replaces the
+/// file's model with its keys. Keys set by the overrides stay (a key of another model
+/// is an error).
+fn drop_replaced_contents_keys(
+    document: &mut DeTable<'_>,
+    file: Option<ContentsChoice>,
+    set_by: &[(String, usize)],
+) {
+    let Some(chosen) = ContentsChoice::of_document(document) else {
+        return;
+    };
+    if file == Some(chosen) {
+        return;
+    }
+    let Some(DeValue::Table(contents)) = document.get_mut("contents").map(Spanned::get_mut) else {
+        return;
+    };
+    let by_override = |key: &str| {
+        set_by.iter().any(|(k, _)| {
+            key.strip_prefix(k.as_str())
+                .is_some_and(|rest| rest.is_empty() || rest.starts_with('.'))
+        })
+    };
+    let replaced: Vec<String> = contents
+        .iter()
+        .map(|(k, _)| k.get_ref().to_string())
+        .filter(|k| {
+            ContentsOwner::of(k).is_some_and(|o| !o.applies(chosen))
+                && !by_override(&format!("contents.{k}"))
+        })
+        .collect();
+    for k in replaced {
+        contents.remove(k.as_str());
+    }
 }
 
 #[derive(Debug, Default, Deserialize, Serialize)]
@@ -928,6 +1238,69 @@ impl RawMotion {
             period: Some(m.period),
             phase: Some(m.phase),
             ramp: Some(m.ramp),
+        }
+    }
+}
+
+impl RawContents {
+    /// The keys of the contents model, every one set (the inclination limits only when
+    /// given: by default they come from the initial shape).
+    fn resolved(contents: &Contents) -> Self {
+        let with_flow = |raw: Self, f: &Flow| Self {
+            velocity: Some(f.velocity),
+            inlet_overpressure: Some(f.inlet_overpressure),
+            roughness: Some(f.roughness),
+            in_inertia: Some(f.in_inertia),
+            coriolis: Some(f.coriolis),
+            ..raw
+        };
+        match contents {
+            Contents::None => Self {
+                model: Some(RawContentsModel::None),
+                ..Self::default()
+            },
+            Contents::Steady { density, flow } => with_flow(
+                Self {
+                    model: Some(RawContentsModel::Steady),
+                    density: Some(*density),
+                    ..Self::default()
+                },
+                flow,
+            ),
+            Contents::Slug {
+                liquid_density,
+                gas_density,
+                model,
+                flow,
+            } => {
+                let raw = Self {
+                    model: Some(RawContentsModel::Slug),
+                    liquid_density: Some(*liquid_density),
+                    gas_density: Some(*gas_density),
+                    ..Self::default()
+                };
+                let raw = match model {
+                    SlugModel::Constant { wavelength } => Self {
+                        slug_model: Some(RawSlugModel::Constant),
+                        slug_wavelength: Some(*wavelength),
+                        ..raw
+                    },
+                    SlugModel::Inclination {
+                        wavelength_min,
+                        wavelength_max,
+                        inclination_min,
+                        inclination_max,
+                    } => Self {
+                        slug_model: Some(RawSlugModel::Inclination),
+                        slug_wavelength_min: Some(*wavelength_min),
+                        slug_wavelength_max: Some(*wavelength_max),
+                        inclination_min: *inclination_min,
+                        inclination_max: *inclination_max,
+                        ..raw
+                    },
+                };
+                with_flow(raw, flow)
+            }
         }
     }
 }
@@ -1005,11 +1378,7 @@ impl RawCase {
                 friction_coefficient: Some(b.friction_coefficient),
                 friction_velocity: Some(b.friction_velocity),
             }),
-            contents: RawContents {
-                model: Some(match case.contents {
-                    Contents::None => RawContentsModel::None,
-                }),
-            },
+            contents: RawContents::resolved(&case.contents),
             simulation: RawSimulation {
                 duration: Some(case.simulation.duration),
                 output_interval: Some(case.simulation.output_interval),
@@ -1088,6 +1457,71 @@ impl Conversion {
                 ),
                 location: Location::Unknown,
             });
+        }
+    }
+
+    /// The contents of the chosen model, with its defaults; every key given that does
+    /// not apply to the model is a problem.
+    fn contents(&mut self, k: RawContents) -> Contents {
+        let choice = ContentsChoice::new(k.model, k.slug_model);
+        let given = serde_json::to_value(&k).expect("raw contents serialise to JSON");
+        for (key, value) in given.as_object().into_iter().flatten() {
+            let Some(owner) = ContentsOwner::of(key) else {
+                continue;
+            };
+            if owner.applies(choice) {
+                continue;
+            }
+            let (applies_to, switch) = owner.describe(choice);
+            let value = match value {
+                serde_json::Value::String(s) => format!("\"{s}\""),
+                serde_json::Value::Number(n) => n.as_f64().map_or(n.to_string(), |v| v.to_string()),
+                v => v.to_string(),
+            };
+            self.problems.push(Problem {
+                key: format!("contents.{key}"),
+                value: Some(value),
+                message: format!(
+                    "applies only to {applies_to}, and this case has {}; remove it or \
+                     change {switch}",
+                    choice.describe()
+                ),
+                location: Location::Unknown,
+            });
+        }
+        let flow = Flow {
+            velocity: k.velocity.unwrap_or(defaults::FLOW_VELOCITY),
+            inlet_overpressure: k.inlet_overpressure.unwrap_or(defaults::INLET_OVERPRESSURE),
+            roughness: k.roughness.unwrap_or(defaults::ROUGHNESS),
+            in_inertia: k.in_inertia.unwrap_or(defaults::IN_INERTIA),
+            coriolis: k.coriolis.unwrap_or(defaults::CORIOLIS),
+        };
+        match choice.model {
+            RawContentsModel::None => Contents::None,
+            RawContentsModel::Steady => Contents::Steady {
+                density: self.number("contents.density", k.density),
+                flow,
+            },
+            RawContentsModel::Slug => Contents::Slug {
+                liquid_density: k.liquid_density.unwrap_or(defaults::LIQUID_DENSITY),
+                gas_density: k.gas_density.unwrap_or(defaults::GAS_DENSITY),
+                model: match choice.slug_model {
+                    RawSlugModel::Constant => SlugModel::Constant {
+                        wavelength: self.number("contents.slug_wavelength", k.slug_wavelength),
+                    },
+                    RawSlugModel::Inclination => SlugModel::Inclination {
+                        wavelength_min: k
+                            .slug_wavelength_min
+                            .unwrap_or(defaults::SLUG_WAVELENGTH_MIN),
+                        wavelength_max: k
+                            .slug_wavelength_max
+                            .unwrap_or(defaults::SLUG_WAVELENGTH_MAX),
+                        inclination_min: k.inclination_min,
+                        inclination_max: k.inclination_max,
+                    },
+                },
+                flow,
+            },
         }
     }
 }
@@ -1188,9 +1622,7 @@ impl TryFrom<RawCase> for Case {
                 .friction_velocity
                 .unwrap_or(defaults::SEABED_FRICTION_VELOCITY),
         });
-        let contents = match raw.contents.model.unwrap_or(RawContentsModel::None) {
-            RawContentsModel::None => Contents::None,
-        };
+        let contents = c.contents(raw.contents);
         let s = raw.simulation;
         let kind = s.integrator.unwrap_or(RawIntegrator::Rk4);
         let (rk4, dp) = (RawIntegrator::Rk4, RawIntegrator::DormandPrince);
@@ -1298,6 +1730,29 @@ mod tests {
         }
     }
 
+    /// The flow with every default: the paper's values, contents in the inertia.
+    const PAPER_FLOW: Flow = Flow {
+        velocity: 6.0,
+        inlet_overpressure: 1e6,
+        roughness: 4.5e-5,
+        in_inertia: true,
+        coriolis: false,
+    };
+
+    /// Overrides giving each contents model (on a text without `[contents]`), the
+    /// inclination limits given.
+    const CONTENTS_VARIANTS: [&[&str]; 4] = [
+        &["contents.model=none"],
+        &["contents.model=steady", "contents.density=700"],
+        &["contents.model=slug", "contents.slug_wavelength=7.8"],
+        &[
+            "contents.model=slug",
+            "contents.slug_model=inclination",
+            "contents.inclination_min=-0.2",
+            "contents.inclination_max=0.9",
+        ],
+    ];
+
     const MINIMAL: &str = r#"
 [riser]
 length = 1400
@@ -1318,10 +1773,10 @@ output_interval = 0.1
 "#;
 
     #[test]
-    fn default_case_loads_as_the_papers_riser() {
+    fn default_case_loads_as_the_papers_t2() {
         let loaded = load_case_str(default_case_text(), "default.toml", &[]).unwrap();
         let expected = Case {
-            name: "Pollio & Mossa (paper Table 1), empty riser, regular wave".to_string(),
+            name: "Pollio & Mossa T2: slug flow, wavelength 5.12 m, regular wave".to_string(),
             riser: Riser {
                 length: 1400.0,
                 elements: 80,
@@ -1355,7 +1810,12 @@ output_interval = 0.1
             }),
             current: None,
             seabed: None,
-            contents: Contents::None,
+            contents: Contents::Slug {
+                liquid_density: 900.0,
+                gas_density: 500.0,
+                model: SlugModel::Constant { wavelength: 5.12 },
+                flow: PAPER_FLOW,
+            },
             simulation: Simulation {
                 duration: 400.0,
                 output_interval: 0.1,
@@ -1376,6 +1836,11 @@ output_interval = 0.1
         assert_eq!(case.contents, expected.contents);
         assert_eq!(case.simulation, expected.simulation);
         assert_eq!(*case, expected);
+        // ρ_m = 700, ρ_f = 200 kg/m³; slug frequency U_m / L_s = 1.17 Hz (Table 2).
+        assert_eq!(case.contents.mean_density(), 700.0);
+        assert_eq!(case.contents.density_amplitude(), 200.0);
+        let frequency: f64 = 6.0 / 5.12;
+        assert!((frequency - 1.17).abs() < 0.005, "{frequency}");
     }
 
     #[test]
@@ -1492,7 +1957,7 @@ output_interval = 0.1
         assert_eq!(r["sea"]["depth"], 600.0);
         assert_eq!(r["seabed"]["depth"], 600.0);
         assert_eq!(r["seabed"]["normal_stiffness"], 1e5);
-        assert_eq!(r["contents"]["model"], "none");
+        assert_eq!(r["contents"], serde_json::json!({"model": "none"}));
         assert_eq!(r["simulation"]["integrator"], "rk4");
         assert_eq!(r["simulation"]["courant"], 0.9);
         assert!(r["simulation"].get("rtol").is_none());
@@ -1510,6 +1975,75 @@ output_interval = 0.1
         let loaded = load(&text, &[]).unwrap();
         let again = load(&resolved_case_toml(&loaded), &[]).unwrap();
         assert_eq!(again, loaded);
+
+        let mut variants = CONTENTS_VARIANTS.to_vec();
+        variants.push(&["contents.model=slug", "contents.slug_model=inclination"]);
+        for contents in variants {
+            let loaded = load(&text, contents).unwrap();
+            let again = load(&resolved_case_toml(&loaded), &[]).unwrap();
+            assert_eq!(again, loaded, "{contents:?}");
+        }
+        let loaded = load(default_case_text(), &[]).unwrap();
+        let again = load(&resolved_case_toml(&loaded), &[]).unwrap();
+        assert_eq!(again.case, loaded.case);
+    }
+
+    #[test]
+    fn resolved_contents_have_the_keys_of_their_model_only() {
+        let loaded = load(default_case_text(), &[]).unwrap();
+        assert_eq!(
+            loaded.resolved["contents"],
+            serde_json::json!({
+                "model": "slug",
+                "liquid_density": 900.0,
+                "gas_density": 500.0,
+                "slug_model": "constant",
+                "slug_wavelength": 5.12,
+                "velocity": 6.0,
+                "inlet_overpressure": 1e6,
+                "roughness": 4.5e-5,
+                "in_inertia": true,
+                "coriolis": false,
+            })
+        );
+        let loaded = load(default_case_text(), &["contents.slug_model=inclination"]).unwrap();
+        let r = loaded.resolved["contents"].as_object().unwrap();
+        let keys: Vec<&str> = r.keys().map(String::as_str).collect();
+        for key in [
+            "slug_model",
+            "slug_wavelength_min",
+            "slug_wavelength_max",
+            "coriolis",
+        ] {
+            assert!(keys.contains(&key), "{key} not in {keys:?}");
+        }
+        // The inclination limits come from the initial shape: not in the case.
+        for key in [
+            "slug_wavelength",
+            "inclination_min",
+            "inclination_max",
+            "density",
+        ] {
+            assert!(!keys.contains(&key), "{key} in {keys:?}");
+        }
+        let loaded = load(
+            default_case_text(),
+            &["contents.model=steady", "contents.density=700"],
+        )
+        .unwrap();
+        let r = &loaded.resolved["contents"];
+        assert_eq!(r["density"], 700.0);
+        assert_eq!(r["velocity"], 6.0);
+        assert!(r.get("slug_model").is_none() && r.get("liquid_density").is_none());
+    }
+
+    #[test]
+    fn every_key_of_contents_has_its_models() {
+        for (key, _) in KEYS {
+            if let Some(leaf) = key.strip_prefix("contents.") {
+                assert!(ContentsOwner::of(leaf).is_some(), "{key} has no owner");
+            }
+        }
     }
 
     #[test]
@@ -1526,6 +2060,11 @@ output_interval = 0.1
             if let Integrator::Rk4 { time_step, .. } = &mut loaded.case.simulation.integrator {
                 *time_step = Some(0.01);
             }
+            let resolved = serde_json::to_value(RawCase::resolved(&loaded.case)).unwrap();
+            json_keys("", &resolved, &mut keys);
+        }
+        for contents in CONTENTS_VARIANTS {
+            let loaded = load(&text, contents).unwrap();
             let resolved = serde_json::to_value(RawCase::resolved(&loaded.case)).unwrap();
             json_keys("", &resolved, &mut keys);
         }
@@ -1661,15 +2200,381 @@ output_interval = 0.1
                 "one of \"deep\", \"finite\"",
             ],
         );
-        let text = edit("model = \"none\"", "model = \"slug\"");
+        let text = edit("model = \"slug\"", "model = \"slugs\"");
         assert_has(
             &error(&text, &[]).to_string(),
             &[
                 &format!("line {}", line(&text, "model")),
-                "contents.model = \"slug\"",
-                "one of \"none\"",
+                "contents.model = \"slugs\"",
+                "unknown value; expected one of \"none\", \"steady\", \"slug\"",
             ],
         );
+        let text = edit("slug_model = \"constant\"", "slug_model = \"linear\"");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[
+                &format!("line {}", line(&text, "slug_model")),
+                "contents.slug_model = \"linear\"",
+                "unknown value; expected one of \"constant\", \"inclination\"",
+            ],
+        );
+        assert_has(
+            &error(default_case_text(), &["contents.model=Steady"]).to_string(),
+            &[
+                "override `contents.model=Steady`: contents.model = Steady: unknown value",
+                "\"none\", \"steady\", \"slug\"",
+            ],
+        );
+    }
+
+    #[test]
+    fn contents_models_switch_by_override_on_the_default_case() {
+        let text = default_case_text();
+        // T6: the file's slug_model and slug_wavelength are left out.
+        let c = load(text, &["contents.model=steady", "contents.density=700"]).unwrap();
+        assert_eq!(
+            c.case.contents,
+            Contents::Steady {
+                density: 700.0,
+                flow: PAPER_FLOW
+            }
+        );
+        // T7.
+        let c = load(text, &["contents.model=none"]).unwrap();
+        assert_eq!(c.case.contents, Contents::None);
+        // T5 with its defaults.
+        let c = load(text, &["contents.slug_model=inclination"]).unwrap();
+        assert_eq!(
+            c.case.contents,
+            Contents::Slug {
+                liquid_density: 900.0,
+                gas_density: 500.0,
+                model: SlugModel::Inclination {
+                    wavelength_min: 2.44,
+                    wavelength_max: 10.5,
+                    inclination_min: None,
+                    inclination_max: None,
+                },
+                flow: PAPER_FLOW,
+            }
+        );
+        // T1 and T5 with every key given, the paper's variant of the flow.
+        let c = load(text, &["contents.slug_wavelength=2.44"]).unwrap();
+        assert!(matches!(
+            c.case.contents,
+            Contents::Slug {
+                model: SlugModel::Constant { wavelength: 2.44 },
+                ..
+            }
+        ));
+        let c = load(
+            text,
+            &[
+                "contents.slug_model=inclination",
+                "contents.slug_wavelength_min=3",
+                "contents.slug_wavelength_max=9",
+                "contents.inclination_min=-0.2",
+                "contents.inclination_max=1.2",
+                "contents.liquid_density=1000",
+                "contents.gas_density=0",
+                "contents.velocity=4",
+                "contents.inlet_overpressure=2e6",
+                "contents.roughness=0",
+                "contents.in_inertia=false",
+                "contents.coriolis=true",
+            ],
+        )
+        .unwrap();
+        assert_eq!(
+            c.case.contents,
+            Contents::Slug {
+                liquid_density: 1000.0,
+                gas_density: 0.0,
+                model: SlugModel::Inclination {
+                    wavelength_min: 3.0,
+                    wavelength_max: 9.0,
+                    inclination_min: Some(-0.2),
+                    inclination_max: Some(1.2),
+                },
+                flow: Flow {
+                    velocity: 4.0,
+                    inlet_overpressure: 2e6,
+                    roughness: 0.0,
+                    in_inertia: false,
+                    coriolis: true,
+                },
+            }
+        );
+        // Switching there and back keeps the file's keys.
+        let c = load(text, &["contents.model=steady", "contents.model=slug"]).unwrap();
+        assert_eq!(c.case.contents, load(text, &[]).unwrap().case.contents);
+        // Keys of the new model written in the file apply.
+        let edited = edit("# slug_wavelength_max = 10.5", "slug_wavelength_max = 12.0");
+        let c = load(&edited, &["contents.slug_model=inclination"]).unwrap();
+        assert!(matches!(
+            c.case.contents,
+            Contents::Slug {
+                model: SlugModel::Inclination {
+                    wavelength_max: 12.0,
+                    ..
+                },
+                ..
+            }
+        ));
+
+        // A required key of the new model is still required.
+        let e = error(text, &["contents.model=steady"]);
+        assert_eq!(e.problems().len(), 1, "{e}");
+        assert_has(
+            &e.to_string(),
+            &[&format!(
+                "test.toml, line {}: contents.density: missing; expected a number > 0, the \
+                 density of the contents (kg/m^3)",
+                line(text, "[contents]")
+            )],
+        );
+        // Without [contents] in the file, the override that creates it is named.
+        assert_has(
+            &error(MINIMAL, &["contents.model=slug"]).to_string(),
+            &[
+                "override `contents.model=slug`: contents.slug_wavelength: missing; expected \
+               a number > 0, the slug wavelength (m)",
+            ],
+        );
+    }
+
+    #[test]
+    fn key_of_another_contents_model_is_refused() {
+        let text = default_case_text();
+        assert_has(
+            &error(text, &["contents.model=none", "contents.velocity=3"]).to_string(),
+            &[
+                "test.toml, override `contents.velocity=3`: contents.velocity = 3: applies only \
+               to model = \"steady\" or \"slug\", and this case has model = \"none\"; \
+               remove it or change contents.model",
+            ],
+        );
+        assert_has(
+            &error(text, &["contents.density=700"]).to_string(),
+            &[
+                "override `contents.density=700`: contents.density = 700: applies only to \
+               model = \"steady\", and this case has model = \"slug\" with slug_model = \
+               \"constant\"; remove it or change contents.model",
+            ],
+        );
+        assert_has(
+            &error(
+                text,
+                &[
+                    "contents.slug_model=inclination",
+                    "contents.slug_wavelength=3",
+                ],
+            )
+            .to_string(),
+            &[
+                "contents.slug_wavelength = 3: applies only to model = \"slug\" with \
+               slug_model = \"constant\", and this case has model = \"slug\" with \
+               slug_model = \"inclination\"; remove it or change contents.slug_model",
+            ],
+        );
+        assert_has(
+            &error(
+                text,
+                &[
+                    "contents.model=steady",
+                    "contents.density=700",
+                    "contents.slug_model=constant",
+                ],
+            )
+            .to_string(),
+            &[
+                "override `contents.slug_model=constant`: contents.slug_model = \"constant\": \
+               applies only to model = \"slug\", and this case has model = \"steady\"",
+            ],
+        );
+
+        // Written in the file, with no override changing the model: refused with the
+        // lines.
+        // (The flow's keys apply to slugs: uncommented, they load.)
+        let edited = edit("# in_inertia = true", "in_inertia = true")
+            .replace("# gas_density = 500.0", "gas_density = 500.0");
+        assert!(load(&edited, &[]).is_ok());
+        let edited = edit("# slug_wavelength_min = 2.44", "slug_wavelength_min = 2.44")
+            .replace("# density = 700.0", "density = 700.0");
+        let e = error(&edited, &[]);
+        assert_eq!(e.problems().len(), 2, "{e}");
+        assert_has(
+            &e.to_string(),
+            &[
+                "test.toml: 2 problems in the case:",
+                &format!(
+                    "line {}: contents.density = 700: applies only to model = \"steady\"",
+                    line(&edited, "density = 700.0")
+                ),
+                &format!(
+                    "line {}: contents.slug_wavelength_min = 2.44: applies only to model = \
+                     \"slug\" with slug_model = \"inclination\", and this case has model = \
+                     \"slug\" with slug_model = \"constant\"; remove it or change \
+                     contents.slug_model",
+                    line(&edited, "slug_wavelength_min")
+                ),
+            ],
+        );
+        let minimal = format!("{MINIMAL}[contents]\nmodel = \"none\"\nslug_wavelength = 3\n");
+        assert_has(
+            &error(&minimal, &[]).to_string(),
+            &[&format!(
+                "test.toml, line {}: contents.slug_wavelength = 3: applies only to model = \
+                 \"slug\" with slug_model = \"constant\", and this case has model = \"none\"",
+                line(&minimal, "slug_wavelength")
+            )],
+        );
+    }
+
+    #[test]
+    fn invalid_contents_are_refused_with_their_lines() {
+        // Gas not lighter than the liquid.
+        let text = edit(
+            "slug_model = \"constant\"",
+            "slug_model = \"constant\"\ngas_density = 950.0",
+        );
+        let e = error(&text, &[]);
+        assert_eq!(e.problems().len(), 1, "{e}");
+        assert_has(
+            &e.to_string(),
+            &[&format!(
+                "test.toml, line {}: contents.gas_density = 950: expected less than \
+                 contents.liquid_density = 900 (kg/m^3)",
+                line(&text, "gas_density")
+            )],
+        );
+        let text = edit("# liquid_density = 900.0", "liquid_density = 500.0");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[&format!(
+                "line {}: contents.gas_density = 500 (default): expected less than \
+                 contents.liquid_density = 500 (kg/m^3)",
+                line(&text, "[contents]")
+            )],
+        );
+        // Non-positive wavelengths and densities.
+        for bad in ["0.0", "-5.12"] {
+            let text = edit(
+                "slug_wavelength = 5.12",
+                &format!("slug_wavelength = {bad}"),
+            );
+            assert_has(
+                &error(&text, &[]).to_string(),
+                &[&format!(
+                    "test.toml, line {}: contents.slug_wavelength = {}: expected a finite \
+                     number > 0 (m)",
+                    line(&text, "slug_wavelength"),
+                    bad.parse::<f64>().unwrap()
+                )],
+            );
+        }
+        assert_has(
+            &error(
+                default_case_text(),
+                &["contents.model=steady", "contents.density=0"],
+            )
+            .to_string(),
+            &[
+                "override `contents.density=0`: contents.density = 0: expected a finite \
+               number > 0 (kg/m^3)",
+            ],
+        );
+        let text = edit("# gas_density = 500.0", "gas_density = -1.0");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[&format!(
+                "line {}: contents.gas_density = -1: expected a finite number ≥ 0 (kg/m^3)",
+                line(&text, "gas_density")
+            )],
+        );
+        // slug_wavelength_max not above slug_wavelength_min; inclinations.
+        let text = edit("# slug_wavelength_max = 10.5", "slug_wavelength_max = 2.0")
+            .replace("# inclination_min = -0.24", "inclination_min = 0.5")
+            .replace("# inclination_max = 0.91", "inclination_max = 0.4");
+        let e = error(&text, &["contents.slug_model=inclination"]);
+        assert_eq!(e.problems().len(), 2, "{e}");
+        assert_has(
+            &e.to_string(),
+            &[
+                &format!(
+                    "line {}: contents.slug_wavelength_max = 2: expected a number above \
+                     contents.slug_wavelength_min = 2.44 (m)",
+                    line(&text, "slug_wavelength_max")
+                ),
+                &format!(
+                    "line {}: contents.inclination_max = 0.4: expected more than \
+                     contents.inclination_min = 0.5 (rad)",
+                    line(&text, "inclination_max")
+                ),
+            ],
+        );
+        assert_has(
+            &error(
+                default_case_text(),
+                &[
+                    "contents.slug_model=inclination",
+                    "contents.inclination_min=-2",
+                ],
+            )
+            .to_string(),
+            &[
+                "override `contents.inclination_min=-2`: contents.inclination_min = -2: \
+               expected an angle in [-pi/2, pi/2] (rad)",
+            ],
+        );
+        // Flow.
+        let text = edit("# velocity = 6.0", "velocity = -6.0")
+            .replace("# roughness = 4.5e-5", "roughness = -1.0");
+        let e = error(&text, &[]);
+        assert_eq!(e.problems().len(), 2, "{e}");
+        assert_has(
+            &e.to_string(),
+            &[
+                &format!(
+                    "line {}: contents.velocity = -6: expected a finite number ≥ 0 (m/s)",
+                    line(&text, "velocity")
+                ),
+                &format!(
+                    "line {}: contents.roughness = -1: expected a finite number ≥ 0 (m)",
+                    line(&text, "roughness")
+                ),
+            ],
+        );
+    }
+
+    #[test]
+    fn contents_booleans_of_the_wrong_type_are_refused() {
+        let text = edit("# in_inertia = true", "in_inertia = \"yes\"");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[&format!(
+                "test.toml, line {}: contents.in_inertia = \"yes\": wrong type; expected \
+                 true or false (model = \"steady\" or \"slug\")",
+                line(&text, "in_inertia")
+            )],
+        );
+        let text = edit("# coriolis = false", "coriolis = 0");
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[&format!(
+                "line {}: contents.coriolis = 0: wrong type; expected true or false",
+                line(&text, "coriolis")
+            )],
+        );
+        assert_has(
+            &error(default_case_text(), &["contents.coriolis=yes"]).to_string(),
+            &[
+                "override `contents.coriolis=yes`: contents.coriolis = yes: wrong type; \
+               expected true or false",
+            ],
+        );
+        let c = load(default_case_text(), &["contents.in_inertia=false"]).unwrap();
+        assert!(!c.case.contents.flow().unwrap().in_inertia);
     }
 
     #[test]

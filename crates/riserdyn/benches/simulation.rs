@@ -5,10 +5,11 @@
 //!   samples discarded: what the solver costs, without file output.
 //! * `default_case_400s_dormand_prince`: the same with the adaptive integrator at its
 //!   default tolerances.
+//! * `paper_t5`: the paper's T5 and TB5 (slug model 2, without and with the seabed).
 //! * `force_evaluation`: one evaluation of every load on the 80-element riser.
 
 use riserdyn::assembly::Workspace;
-use riserdyn::model::Integrator;
+use riserdyn::model::{Contents, Integrator, SlugModel};
 use riserdyn::output::{RecordError, Recorder, Sample};
 use riserdyn::{Simulation, Vec2};
 
@@ -51,6 +52,33 @@ fn default_case_400s_dormand_prince(bencher: divan::Bencher) {
     let sim = Simulation::new(&case).unwrap();
     let report = sim.run(&mut Discard).unwrap();
     eprintln!("default case (dormand-prince): {:?}", report.statistics);
+    bencher.bench_local(|| sim.run(&mut Discard).unwrap());
+}
+
+/// The paper's T5 (slug model 2) and TB5 (the same on the seabed), 400 s.
+#[divan::bench(args = ["T5", "TB5"], sample_count = 3, sample_size = 1)]
+fn paper_t5(bencher: divan::Bencher, name: &str) {
+    let mut case = common::paper_case();
+    case.contents = Contents::Slug {
+        liquid_density: 900.0,
+        gas_density: 500.0,
+        model: SlugModel::Inclination {
+            wavelength_min: 2.44,
+            wavelength_max: 10.5,
+            inclination_min: None,
+            inclination_max: None,
+        },
+        flow: common::paper_flow(),
+    };
+    if name == "TB5" {
+        case.seabed = Some(common::paper_seabed());
+    }
+    let sim = Simulation::new(&case).unwrap();
+    let report = sim.run(&mut Discard).unwrap();
+    eprintln!(
+        "{name}: {:?}, time step {:?} s",
+        report.statistics, report.time_step
+    );
     bencher.bench_local(|| sim.run(&mut Discard).unwrap());
 }
 

@@ -12,12 +12,12 @@
 use crate::environment::Environment;
 use crate::loads::axial::{effective_tension, external_pressure, strain, wall_tension};
 use crate::loads::bending::{bending_moment, shear_force, turning_angle};
-use crate::loads::contents::{inertial_mass_per_length, ContentsState};
+use crate::loads::contents::{ContentsState, InternalFlow};
 use crate::loads::damping::{damping_coefficient, damping_tension};
 use crate::loads::morison::{drag_per_length, inertia_per_length, normal_component};
 use crate::loads::seabed::{friction, normal_reaction};
 use crate::loads::weight::submerged_weight_per_length;
-use crate::model::{Case, Contents, Riser, Seabed};
+use crate::model::{Case, Riser, Seabed};
 use crate::vec2::Vec2;
 
 /// A symmetric 2×2 matrix `[[xx, xy], [xy, yy]]` (a nodal mass matrix, kg).
@@ -55,7 +55,10 @@ pub struct RiserSystem {
     gravity: f64,
     environment: Environment,
     seabed: Option<Seabed>,
-    contents: Contents,
+    /// The internal flow (None: empty riser).
+    flow: Option<InternalFlow>,
+    /// Add the Coriolis-type force of the flow (MODEL-NOTES 2.3).
+    coriolis: bool,
     /// Unstretched element lengths L0, m.
     unstretched: Vec<f64>,
     /// Axial damping coefficient per element, N s/m.
@@ -64,8 +67,10 @@ pub struct RiserSystem {
     bending_length: Vec<f64>,
     /// Nodal share of unstretched length, m.
     tributary: Vec<f64>,
-    /// Nodal mass moving in every direction (pipe, and contents when they move with it), kg.
+    /// Nodal mass of the pipe, kg (the contents' share is added per evaluation).
     node_mass: Vec<f64>,
+    /// Lightest contents mass per unit length carried in the inertia, kg/m.
+    contents_mass_min: f64,
     /// Submerged weight of the empty pipe per unit length, N/m.
     weight_per_length: f64,
 }
@@ -109,17 +114,38 @@ impl Workspace {
 }
 
 impl RiserSystem {
-    /// Discretises the riser of `case` into equal elements.
-    pub fn new(case: &Case) -> Self {
+    /// Discretises the riser of `case` into equal elements; `initial` (node positions,
+    /// m) sets the default inclination limits of slug model 2.
+    pub fn new(case: &Case, initial: &[Vec2]) -> Self {
         let r = &case.riser;
         let n = r.elements;
         let l0 = r.element_length();
         let unstretched = vec![l0; n];
-        let mass_per_length = r.mass_per_length + inertial_mass_per_length(&case.contents);
+        let mut flow = InternalFlow::new(&case.contents, r, case.sea.density, case.sea.gravity);
+        if let Some(f) = &mut flow {
+            f.resolve_inclination_limits(initial);
+        }
+        let in_inertia = case.contents.flow().is_some_and(|f| f.in_inertia);
+        let (mean_contents, min_contents) = if in_inertia {
+            let area = r.inner_area();
+            let (rho_m, rho_f) = (
+                case.contents.mean_density(),
+                case.contents.density_amplitude(),
+            );
+            (rho_m * area, (rho_m - rho_f) * area)
+        } else {
+            (0.0, 0.0)
+        };
+        // Structural damping uses the mean mass moving with the pipe.
         let damping = unstretched
             .iter()
             .map(|&l| {
-                damping_coefficient(r.damping_ratio, r.axial_stiffness, l, mass_per_length * l)
+                damping_coefficient(
+                    r.damping_ratio,
+                    r.axial_stiffness,
+                    l,
+                    (r.mass_per_length + mean_contents) * l,
+                )
             })
             .collect();
         let mut tributary = vec![0.0; n + 1];
@@ -131,19 +157,21 @@ impl RiserSystem {
         for m in 1..n {
             bending_length[m] = 0.5 * (unstretched[m - 1] + unstretched[m]);
         }
-        let node_mass = tributary.iter().map(|&l| mass_per_length * l).collect();
+        let node_mass = tributary.iter().map(|&l| r.mass_per_length * l).collect();
         Self {
             riser: r.clone(),
             water_density: case.sea.density,
             gravity: case.sea.gravity,
             environment: Environment::new(case),
             seabed: case.seabed.clone(),
-            contents: case.contents.clone(),
+            coriolis: case.contents.flow().is_some_and(|f| f.coriolis),
+            flow,
             unstretched,
             damping,
             bending_length,
             tributary,
             node_mass,
+            contents_mass_min: min_contents,
             weight_per_length: submerged_weight_per_length(
                 r.mass_per_length,
                 case.sea.density,
@@ -151,6 +179,11 @@ impl RiserSystem {
                 case.sea.gravity,
             ),
         }
+    }
+
+    /// The internal flow, if the riser carries contents.
+    pub fn flow(&self) -> Option<&InternalFlow> {
+        self.flow.as_ref()
     }
 
     /// Number of elements N.
@@ -168,14 +201,17 @@ impl RiserSystem {
         &self.unstretched
     }
 
-    /// Nodal mass moving in every direction, kg.
+    /// Nodal mass of the pipe alone, kg (the contents' share varies in time).
     pub fn node_mass(&self) -> &[f64] {
         &self.node_mass
     }
 
     /// Submerged weight per unit length of the pipe with its mean contents, N/m.
     pub fn effective_weight_per_length(&self) -> f64 {
-        self.weight_per_length + crate::loads::contents::mean_weight_per_length(&self.contents)
+        self.weight_per_length
+            + self.flow.as_ref().map_or(0.0, |f| {
+                f.mean_density() * self.riser.inner_area() * self.gravity
+            })
     }
 
     /// The pressure and momentum terms' contents-independent part at elevation `y`:
@@ -200,7 +236,8 @@ impl RiserSystem {
             let soil = self.seabed.as_ref().map_or(0.0, |b| {
                 b.normal_stiffness * r.outer_diameter * self.tributary[i]
             });
-            max_w2 = max_w2.max((axial + bending + soil) / self.node_mass[i]);
+            let mass = self.node_mass[i] + self.contents_mass_min * self.tributary[i];
+            max_w2 = max_w2.max((axial + bending + soil) / mass);
         }
         max_w2.sqrt()
     }
@@ -214,14 +251,25 @@ impl RiserSystem {
         let (a_e, a_i) = (r.outer_area(), r.inner_area());
         ws.force.iter_mut().for_each(|f| *f = Vec2::ZERO);
 
-        // Elements: tangent, tension (eqs. 10-11) and axial damping (eq. 21).
+        // Elements: tangent and length; then the contents on that geometry.
         for j in 0..n {
             let d = pos[j + 1] - pos[j];
             let length = d.norm();
-            let tangent = d * (1.0 / length);
+            ws.tangent[j] = d * (1.0 / length);
+            ws.length[j] = length;
+        }
+        match &self.flow {
+            Some(flow) => flow.evaluate(t, pos, &ws.tangent, &ws.length, &mut ws.contents),
+            None => ws
+                .contents
+                .iter_mut()
+                .for_each(|c| *c = ContentsState::default()),
+        }
+        // Tension (eqs. 10-11) and axial damping (eq. 21).
+        for j in 0..n {
+            let (tangent, length) = (ws.tangent[j], ws.length[j]);
             let y_mid = 0.5 * (pos[j].y + pos[j + 1].y);
-            let contents = ContentsState::default();
-            let p = contents.pressure_terms(self.external_pressure_force(y_mid), a_i);
+            let p = ws.contents[j].pressure_terms(self.external_pressure_force(y_mid), a_i);
             let wall = wall_tension(
                 r.axial_stiffness,
                 strain(length, self.unstretched[j]),
@@ -233,11 +281,8 @@ impl RiserSystem {
             let axial = tangent * (effective + damping_tension(self.damping[j], rate));
             ws.force[j] += axial;
             ws.force[j + 1] -= axial;
-            ws.tangent[j] = tangent;
-            ws.length[j] = length;
             ws.tension_wall[j] = wall;
             ws.tension_effective[j] = effective;
-            ws.contents[j] = contents;
         }
 
         // Bending (eqs. 14-19): moments at interior nodes, zero at the pins.
@@ -290,7 +335,13 @@ impl RiserSystem {
                 mass.xx += ma * (1.0 - tj.x * tj.x);
                 mass.xy -= ma * tj.x * tj.y;
                 mass.yy += ma * (1.0 - tj.y * tj.y);
+                // Contents: half the element's weight, and its mass when it moves with the pipe.
                 f.y -= 0.5 * ws.contents[j].weight;
+                mass.xx += 0.5 * ws.contents[j].mass;
+                mass.yy += 0.5 * ws.contents[j].mass;
+            }
+            if self.coriolis {
+                f += self.coriolis_force(i, vel, ws);
             }
             if let Some(b) = &self.seabed {
                 let penetration = -b.depth - pos[i].y;
@@ -313,5 +364,40 @@ impl RiserSystem {
             ws.force[i] += f;
             ws.mass[i] = mass;
         }
+    }
+
+    /// Coriolis-type force of the flow on node `i`, N (MODEL-NOTES 2.3; Païdoussis,
+    /// *Fluid-Structure Interactions* vol. 1, 1998, the 2 m_f U ∂²w/∂x∂t term):
+    /// −ρ_m U_m A_i [(v_out − v_in) + l dτ/dt]. The first part is the flux of the pipe's
+    /// velocity carried by the flow through the control volume of the node (sections at
+    /// the adjacent element midpoints, or the pin), the second the turning of the flow
+    /// direction τ (eq. 32) with the pipe; ρ U = ρ_m U_m by continuity. For small
+    /// transverse motion w of a straight pipe both are m_f U ẇ' per length.
+    fn coriolis_force(&self, i: usize, vel: &[Vec2], ws: &Workspace) -> Vec2 {
+        let Some(flow) = &self.flow else {
+            return Vec2::ZERO;
+        };
+        let n = self.elements();
+        let section = |j: usize| 0.5 * (vel[j] + vel[j + 1]);
+        let v_in = if i == 0 { vel[0] } else { section(i - 1) };
+        let v_out = if i == n { vel[n] } else { section(i) };
+        // Rate of turning of an element's tangent: (I − t tᵀ)(v_end − v_start) / L.
+        let turning = |j: usize| {
+            let t = ws.tangent[j];
+            let dv = vel[j + 1] - vel[j];
+            (dv - t * dv.dot(t)) * (1.0 / ws.length[j])
+        };
+        let tau_rate = if i == 0 {
+            turning(0)
+        } else if i == n {
+            turning(n - 1)
+        } else {
+            let sum = ws.tangent[i - 1] + ws.tangent[i];
+            let tau = sum * (1.0 / sum.norm());
+            let rate = (turning(i - 1) + turning(i)) * (1.0 / sum.norm());
+            rate - tau * rate.dot(tau)
+        };
+        -((v_out - v_in) + tau_rate * self.tributary[i])
+            * (flow.mass_flux() * self.riser.inner_area())
     }
 }

@@ -4,7 +4,8 @@
 //! Pollio & Mossa, *A comparison between two simple models of a slug flow in a long
 //! flexible marine riser*: a lumped-mass model with axial stiffness, bending,
 //! structural damping, submerged weight, Morison loads in Airy waves with added mass,
-//! seabed contact with friction, and (next) an internal slug flow.
+//! seabed contact with friction, and an internal flow (steady, or the paper's two slug
+//! models: a travelling density wave).
 //!
 //! The library knows nothing of files or terminals: a [`model::Case`] goes in, samples
 //! stream out through an [`output::Recorder`]. All quantities are SI.

@@ -136,12 +136,106 @@ pub struct Seabed {
     pub friction_velocity: f64,
 }
 
-/// What the riser carries. The internal-flow models come with the next issue; for now
-/// the riser is empty (the paper's T7).
+/// What the riser carries (MODEL-NOTES section 2; paper eqs. 24-48).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Contents {
     /// No contents: no internal weight, pressure or flow (paper test T7).
     None,
+    /// A fluid of constant density flowing at constant velocity (paper test T6).
+    Steady {
+        /// Density ρ_m, kg/m³ (> 0). Paper T6: 700.
+        density: f64,
+        /// The flow.
+        flow: Flow,
+    },
+    /// Slug flow: a travelling density wave ρ = ρ_m + ρ_f sin(k s − ω t) with
+    /// ρ_m, ρ_f the mean and half difference of the liquid and gas densities (eq. 24).
+    Slug {
+        /// Liquid density, kg/m³ (> gas density). Paper: 900.
+        liquid_density: f64,
+        /// Gas density, kg/m³ (≥ 0). Paper: 500.
+        gas_density: f64,
+        /// How the slug wavelength is set.
+        model: SlugModel,
+        /// The flow.
+        flow: Flow,
+    },
+}
+
+/// The slug wavelength L_s (k = 2π / L_s, ω = 2π U_m / L_s, eq. 26).
+#[derive(Clone, Debug, PartialEq)]
+pub enum SlugModel {
+    /// Model 1: one wavelength along the whole riser (tests T1-T4).
+    Constant {
+        /// Slug wavelength L_s, m (> 0). Paper: 2.44, 5.12, 7.80, 10.5.
+        wavelength: f64,
+    },
+    /// Model 2: L_s linear in the element's inclination θ to the horizontal, L_s_max at
+    /// θ_min and L_s_min at θ_max (eq. 28), per element (test T5).
+    Inclination {
+        /// L_s at the steepest inclination, m (> 0). Default 2.44 (MODEL-NOTES 2.2).
+        wavelength_min: f64,
+        /// L_s at the flattest inclination, m (> wavelength_min). Default 10.5.
+        wavelength_max: f64,
+        /// θ_min, rad; `None`: the least element inclination of the initial shape.
+        inclination_min: Option<f64>,
+        /// θ_max, rad; `None`: the greatest element inclination of the initial shape.
+        inclination_max: Option<f64>,
+    },
+}
+
+/// The flow of the contents, common to every contents model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Flow {
+    /// Mean velocity U_m in a full pipe, m/s (≥ 0), from the bottom to the top. Paper: 6.
+    pub velocity: f64,
+    /// Internal pressure at the lower pin over the external pressure there, Pa.
+    /// Paper: 1e6 (eqs. 42-43 and text).
+    pub inlet_overpressure: f64,
+    /// Equivalent sand roughness ε of the bore for the friction factor (eq. 45), m
+    /// (≥ 0; 0 gives no friction loss). Default 4.5e-5 (commercial steel).
+    pub roughness: f64,
+    /// The contents' mass moves with the pipe (nodal inertia). Default true; the
+    /// paper leaves it out (false).
+    pub in_inertia: bool,
+    /// Add the Coriolis-type force of the flow in a moving pipe (MODEL-NOTES 2.3).
+    /// Default false, as in the paper.
+    pub coriolis: bool,
+}
+
+impl Contents {
+    /// The flow, if any.
+    pub fn flow(&self) -> Option<&Flow> {
+        match self {
+            Contents::None => None,
+            Contents::Steady { flow, .. } | Contents::Slug { flow, .. } => Some(flow),
+        }
+    }
+
+    /// Mean density ρ_m, kg/m³ (0 without contents).
+    pub fn mean_density(&self) -> f64 {
+        match self {
+            Contents::None => 0.0,
+            Contents::Steady { density, .. } => *density,
+            Contents::Slug {
+                liquid_density,
+                gas_density,
+                ..
+            } => 0.5 * (liquid_density + gas_density),
+        }
+    }
+
+    /// Density amplitude ρ_f, kg/m³ (0 without slugs).
+    pub fn density_amplitude(&self) -> f64 {
+        match self {
+            Contents::Slug {
+                liquid_density,
+                gas_density,
+                ..
+            } => 0.5 * (liquid_density - gas_density),
+            _ => 0.0,
+        }
+    }
 }
 
 /// The time integrator and its settings.
@@ -255,6 +349,17 @@ impl Checker {
         }
     }
 
+    fn flow(&mut self, f: &Flow) {
+        self.non_negative("contents.velocity", f.velocity, "m/s");
+        self.finite(
+            "contents.inlet_overpressure",
+            f.inlet_overpressure,
+            |_| true,
+            "a finite pressure (Pa)",
+        );
+        self.non_negative("contents.roughness", f.roughness, "m");
+    }
+
     fn motion(&mut self, key: &str, m: &HarmonicMotion) {
         self.point(&format!("{key}.amplitude"), m.amplitude);
         self.positive(&format!("{key}.period"), m.period, "s");
@@ -269,6 +374,78 @@ impl Checker {
 }
 
 impl Case {
+    fn validate_contents(&self, c: &mut Checker) {
+        match &self.contents {
+            Contents::None => {}
+            Contents::Steady { density, flow } => {
+                c.positive("contents.density", *density, "kg/m^3");
+                c.flow(flow);
+            }
+            Contents::Slug {
+                liquid_density,
+                gas_density,
+                model,
+                flow,
+            } => {
+                c.positive("contents.liquid_density", *liquid_density, "kg/m^3");
+                c.non_negative("contents.gas_density", *gas_density, "kg/m^3");
+                if gas_density.is_finite()
+                    && liquid_density.is_finite()
+                    && gas_density >= liquid_density
+                {
+                    c.fail(
+                        "contents.gas_density",
+                        gas_density,
+                        format!("less than contents.liquid_density = {liquid_density} (kg/m^3)"),
+                    );
+                }
+                match model {
+                    SlugModel::Constant { wavelength } => {
+                        c.positive("contents.slug_wavelength", *wavelength, "m")
+                    }
+                    SlugModel::Inclination {
+                        wavelength_min,
+                        wavelength_max,
+                        inclination_min,
+                        inclination_max,
+                    } => {
+                        c.positive("contents.slug_wavelength_min", *wavelength_min, "m");
+                        c.finite(
+                            "contents.slug_wavelength_max",
+                            *wavelength_max,
+                            |v| v > *wavelength_min || !wavelength_min.is_finite(),
+                            &format!("a number above contents.slug_wavelength_min = {wavelength_min} (m)"),
+                        );
+                        let half_pi = std::f64::consts::FRAC_PI_2;
+                        for (key, v) in [
+                            ("contents.inclination_min", inclination_min),
+                            ("contents.inclination_max", inclination_max),
+                        ] {
+                            if let Some(v) = v {
+                                c.finite(
+                                    key,
+                                    *v,
+                                    |v| v.abs() <= half_pi,
+                                    "an angle in [-pi/2, pi/2] (rad)",
+                                );
+                            }
+                        }
+                        if let (Some(lo), Some(hi)) = (inclination_min, inclination_max) {
+                            if lo.is_finite() && hi.is_finite() && hi <= lo {
+                                c.fail(
+                                    "contents.inclination_max",
+                                    hi,
+                                    format!("more than contents.inclination_min = {lo} (rad)"),
+                                );
+                            }
+                        }
+                    }
+                }
+                c.flow(flow);
+            }
+        }
+    }
+
     /// Checks every parameter against its physical range and returns all problems found
     /// (empty when the case can run).
     pub fn validate(&self) -> Result<(), Vec<InvalidParameter>> {
@@ -390,6 +567,8 @@ impl Case {
             c.non_negative("seabed.friction_coefficient", b.friction_coefficient, "-");
             c.positive("seabed.friction_velocity", b.friction_velocity, "m/s");
         }
+
+        self.validate_contents(&mut c);
 
         let sim = &self.simulation;
         c.positive("simulation.duration", sim.duration, "s");

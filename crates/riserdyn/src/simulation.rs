@@ -13,7 +13,9 @@ use crate::ends::{PinPath, PinState};
 use crate::integrate::dormand_prince::DormandPrince;
 use crate::integrate::rk4::{stable_step, Rk4};
 use crate::integrate::{IntegrationError, Integrator, OdeSystem, Statistics};
-use crate::loads::axial::{strain_for_effective_tension, PressureTerms};
+use crate::loads::axial::{external_pressure, strain_for_effective_tension, PressureTerms};
+use crate::loads::contents::InternalFlow;
+use crate::loads::weight::submerged_weight_per_length;
 use crate::model::{Case, Integrator as IntegratorChoice};
 use crate::output::{RecordError, Recorder, Sample};
 use crate::vec2::Vec2;
@@ -76,6 +78,7 @@ pub struct Simulation {
     pins: [PinPath; 2],
     initial: Vec<Vec2>,
     catenary: Catenary,
+    warnings: Vec<String>,
 }
 
 /// The equations of motion of the free nodes as a first-order system.
@@ -158,6 +161,26 @@ impl OdeSystem for RiserOde<'_> {
     }
 }
 
+/// A warning when the internal pressure falls below the external one somewhere on the
+/// initial shape during a slug period. A warning, not an error: a pipe may run below the
+/// external pressure (collapse is a design check, not a limit of the model); the paper
+/// chose its inlet margin to avoid it.
+fn pressure_warning(system: &RiserSystem, initial: &[Vec2], l0: f64) -> Option<String> {
+    let flow = system.flow()?;
+    let (margin, j, t) = flow.least_pressure_margin(initial);
+    (margin < 0.0).then(|| {
+        format!(
+            "contents.inlet_overpressure = {} Pa: the internal pressure falls {:.0} Pa below the external \
+             pressure at element {j} (s = {:.1} m, y = {:.1} m) at t = {t:.3} s on the initial shape; \
+             the run goes on (the model holds), but the pipe would be under net external pressure there",
+            flow.flow().inlet_overpressure,
+            -margin,
+            (j as f64 + 0.5) * l0,
+            0.5 * (initial[j].y + initial[j + 1].y)
+        )
+    })
+}
+
 /// Output times k Δ up to the duration, plus the duration itself when it is not a
 /// multiple of Δ.
 pub fn output_times(duration: f64, interval: f64) -> Vec<f64> {
@@ -176,7 +199,6 @@ impl Simulation {
     /// would dip below the seabed.
     pub fn new(case: &Case) -> Result<Self, SimulationError> {
         case.validate().map_err(SimulationError::Invalid)?;
-        let system = RiserSystem::new(case);
         let pins = [
             PinPath {
                 mean: case.ends.bottom,
@@ -187,29 +209,54 @@ impl Simulation {
                 motion: case.ends.top_motion.clone(),
             },
         ];
-        let r = &case.riser;
-        let strain = |_s: f64, y: f64, t_eff: f64| {
+        let (r, sea) = (&case.riser, &case.sea);
+        let bottom = pins[0].at(0.0).position;
+        // The strain the model computes for a given effective tension (MODEL-NOTES 2.0),
+        // with the steady contents: pressure from the lower pin up (the friction length
+        // taken as the unstretched s, a 1e-3 relative approximation of that term), and
+        // the mean momentum flux.
+        let flow = InternalFlow::new(&case.contents, r, sea.density, sea.gravity);
+        let strain = |s: f64, y: f64, t_eff: f64| {
+            let external = external_pressure(sea.density, sea.gravity, y) * r.outer_area();
+            let (internal, momentum) = flow.as_ref().map_or((0.0, 0.0), |f| {
+                (
+                    f.steady_pressure_at(bottom.y, y, s) * r.inner_area(),
+                    f.mean_momentum_flux(),
+                )
+            });
             let p = PressureTerms {
-                external: system.external_pressure_force(y),
-                ..PressureTerms::default()
+                external,
+                internal,
+                momentum,
             };
             strain_for_effective_tension(r.axial_stiffness, r.poisson_ratio, t_eff, p)
         };
+        let contents_weight = case.contents.mean_density() * r.inner_area() * sea.gravity;
         let catenary = Catenary::solve(&CatenaryProblem {
             length: r.length,
-            bottom: pins[0].at(0.0).position,
+            bottom,
             top: pins[1].at(0.0).position,
-            weight: system.effective_weight_per_length(),
+            weight: submerged_weight_per_length(
+                r.mass_per_length,
+                sea.density,
+                r.outer_area(),
+                sea.gravity,
+            ) + contents_weight,
             seabed: case.seabed.as_ref().map(|b| -b.depth),
             strain: &strain,
         })?;
         let initial = catenary.nodes(r.elements);
+        let system = RiserSystem::new(case, &initial);
+        let warnings = pressure_warning(&system, &initial, r.element_length())
+            .into_iter()
+            .collect();
         Ok(Self {
             case: case.clone(),
             system,
             pins,
             initial,
             catenary,
+            warnings,
         })
     }
 
@@ -236,6 +283,11 @@ impl Simulation {
         }
         self.initial = positions;
         Ok(())
+    }
+
+    /// Conditions worth a user's attention that do not stop the run.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 
     /// The case being run.

@@ -71,7 +71,7 @@ fn simply_supported_beam_under_uniform_load() {
     // vertical node positions, the tangent by central differences of the model's forces.
     let (span, ej, q, n): (f64, f64, f64, usize) = (10.0, 1.0e4, 0.5, 40);
     let case = beam_case(n, q, span * (1.0 + 1e-9));
-    let system = RiserSystem::new(&case);
+    let system = RiserSystem::new(&case, &[]);
     let mut ws = Workspace::new(n);
     let zero = vec![Vec2::ZERO; n + 1];
     let mut nodes: Vec<Vec2> = (0..=n)
@@ -130,7 +130,7 @@ fn a_displaced_node_is_pushed_back() {
     // restores the straight line.
     let (n, ej, delta) = (20, 1.0e4, 1e-4);
     let case = beam_case(n, 0.0, 10.0 + 1e-9);
-    let system = RiserSystem::new(&case);
+    let system = RiserSystem::new(&case, &[]);
     let mut straight: Vec<Vec2> = (0..=n)
         .map(|i| Vec2::new(10.0 * i as f64 / n as f64, -100.0))
         .collect();

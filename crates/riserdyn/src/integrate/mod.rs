@@ -3,9 +3,10 @@
 //! * [`dormand_prince::DormandPrince`]: adaptive explicit Runge–Kutta 5(4) with an
 //!   embedded error estimate and PI step control (Dormand & Prince 1980; Hairer,
 //!   Nørsett & Wanner, *Solving ODEs I*, 2nd ed., 1993, II.4-5).
-//! * [`rk4::Rk4`]: the classical fixed-step Runge–Kutta 4.
+//! * [`rk4::Rk4`]: the classical fixed-step Runge–Kutta 4 with Hermite dense output.
 //!
-//! Both advance exactly to each requested output time (no interpolation), count
+//! Both give the state at each requested output time (Dormand–Prince by landing a step
+//! on it, RK4 by interpolating within its step), count
 //! steps, rejected steps and right-hand-side evaluations, and stop with an
 //! [`IntegrationError`] naming the time and the state component when the solution
 //! stops being finite or the step size collapses.

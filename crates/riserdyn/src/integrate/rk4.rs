@@ -1,18 +1,38 @@
 //! The classical fixed-step Runge–Kutta method of order 4 (Kutta 1901; Hairer, Nørsett
 //! & Wanner 1993, II.1). Its stability region reaches |h λ| ≈ 2.8 on the imaginary axis
 //! and on the negative real axis; the caller chooses h from the system's highest
-//! frequency.
+//! frequency ([`stable_step`]).
+//!
+//! The method steps at its nominal step regardless of the output times, and gives the
+//! state at an output time by the cubic Hermite interpolant of the step that contains
+//! it, from the states and derivatives at both ends (Hairer, Nørsett & Wanner 1993,
+//! II.6): the derivative at a step's end is the next step's first stage, so output
+//! costs no extra evaluation, and the interpolation error, O(h⁴), is of the order of
+//! the method's own.
 
 use super::{first_non_finite, stage_sum, IntegrationError, Integrator, OdeSystem, Statistics};
 
-/// Fixed-step RK4. Each interval up to a requested time is split into the fewest equal
-/// steps no longer than the nominal step, so output times are hit exactly.
+/// Fixed-step RK4 with Hermite dense output.
 #[derive(Clone, Debug)]
 pub struct Rk4 {
+    /// Time of the current step's end, s (`start + steps · step`).
     t: f64,
+    /// State at `t`.
     y: Vec<f64>,
+    /// f(t, y), valid once a step has been taken or the first derivative evaluated.
+    f: Vec<f64>,
+    has_f: bool,
+    /// The previous step's start: time, state and derivative.
+    t_prev: f64,
+    y_prev: Vec<f64>,
+    f_prev: Vec<f64>,
+    /// Time of the first step's start, s.
+    start: f64,
     step: f64,
-    k: [Vec<f64>; 4],
+    /// The last requested output time and the state there.
+    t_out: f64,
+    y_out: Vec<f64>,
+    k: [Vec<f64>; 3],
     tmp: Vec<f64>,
     stats: Statistics,
 }
@@ -23,8 +43,16 @@ impl Rk4 {
         let n = y0.len();
         Self {
             t: t0,
-            y: y0,
+            f: vec![0.0; n],
+            has_f: false,
+            t_prev: t0,
+            y_prev: y0.clone(),
+            f_prev: vec![0.0; n],
+            start: t0,
             step,
+            t_out: t0,
+            y_out: y0.clone(),
+            y: y0,
             k: std::array::from_fn(|_| vec![0.0; n]),
             tmp: vec![0.0; n],
             stats: Statistics::default(),
@@ -35,45 +63,74 @@ impl Rk4 {
     pub fn step(&self) -> f64 {
         self.step
     }
+
+    /// One step from (t, y) with k1 = f: the new state and its derivative.
+    fn take_step(&mut self, sys: &mut dyn OdeSystem) -> Result<(), IntegrationError> {
+        let (t, h) = (self.t, self.step);
+        let [k2, k3, k4] = &mut self.k;
+        let k1 = &self.f;
+        stage_sum(&mut self.tmp, &self.y, h, &[(0.5, k1)]);
+        sys.rhs(t + 0.5 * h, &self.tmp, k2);
+        stage_sum(&mut self.tmp, &self.y, h, &[(0.5, k2)]);
+        sys.rhs(t + 0.5 * h, &self.tmp, k3);
+        stage_sum(&mut self.tmp, &self.y, h, &[(1.0, k3)]);
+        sys.rhs(t + h, &self.tmp, k4);
+        std::mem::swap(&mut self.y_prev, &mut self.y);
+        std::mem::swap(&mut self.f_prev, &mut self.f);
+        for (j, yj) in self.y.iter_mut().enumerate() {
+            *yj = self.y_prev[j] + h / 6.0 * (self.f_prev[j] + 2.0 * (k2[j] + k3[j]) + k4[j]);
+        }
+        if let Some(index) = first_non_finite(&self.y) {
+            return Err(IntegrationError::NonFinite { time: t, index });
+        }
+        self.stats.steps += 1;
+        self.t_prev = t;
+        self.t = self.start + self.stats.steps as f64 * h;
+        sys.rhs(self.t, &self.y, &mut self.f);
+        self.stats.force_evaluations += 4;
+        Ok(())
+    }
 }
 
 impl Integrator for Rk4 {
     fn time(&self) -> f64 {
-        self.t
+        self.t_out
     }
 
     fn state(&self) -> &[f64] {
-        &self.y
+        &self.y_out
     }
 
     fn advance_to(&mut self, sys: &mut dyn OdeSystem, t_end: f64) -> Result<(), IntegrationError> {
-        let span = t_end - self.t;
-        if span <= 0.0 {
+        if t_end <= self.t_out {
             return Ok(());
         }
-        let steps = (span / self.step * (1.0 - 1e-12)).ceil().max(1.0) as u64;
-        let h = span / steps as f64;
-        let t0 = self.t;
-        for i in 0..steps {
-            let t = t0 + i as f64 * h;
-            let [k1, k2, k3, k4] = &mut self.k;
-            sys.rhs(t, &self.y, k1);
-            stage_sum(&mut self.tmp, &self.y, h, &[(0.5, k1)]);
-            sys.rhs(t + 0.5 * h, &self.tmp, k2);
-            stage_sum(&mut self.tmp, &self.y, h, &[(0.5, k2)]);
-            sys.rhs(t + 0.5 * h, &self.tmp, k3);
-            stage_sum(&mut self.tmp, &self.y, h, &[(1.0, k3)]);
-            sys.rhs(t + h, &self.tmp, k4);
-            self.stats.force_evaluations += 4;
-            for (j, yj) in self.y.iter_mut().enumerate() {
-                *yj += h / 6.0 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j]);
-            }
-            if let Some(index) = first_non_finite(&self.y) {
-                return Err(IntegrationError::NonFinite { time: t, index });
-            }
-            self.stats.steps += 1;
-            self.t = if i + 1 == steps { t_end } else { t + h };
+        if !self.has_f {
+            sys.rhs(self.t, &self.y, &mut self.f);
+            self.stats.force_evaluations += 1;
+            self.has_f = true;
         }
+        while self.t < t_end {
+            self.take_step(sys)?;
+        }
+        // Cubic Hermite on [t_prev, t] (θ = 0 gives y_prev, θ = 1 gives y).
+        let h = self.t - self.t_prev;
+        let theta = (t_end - self.t_prev) / h;
+        let (h00, h10) = (
+            (1.0 + 2.0 * theta) * (1.0 - theta).powi(2),
+            theta * (1.0 - theta).powi(2),
+        );
+        let (h01, h11) = (
+            theta * theta * (3.0 - 2.0 * theta),
+            theta * theta * (theta - 1.0),
+        );
+        for j in 0..self.y.len() {
+            self.y_out[j] = h00 * self.y_prev[j]
+                + h10 * h * self.f_prev[j]
+                + h01 * self.y[j]
+                + h11 * h * self.f[j];
+        }
+        self.t_out = t_end;
         Ok(())
     }
 
@@ -188,8 +245,12 @@ mod tests {
             let t = 0.1 * i as f64;
             rk.advance_to(&mut sys, t).unwrap();
             assert_eq!(rk.time(), t);
+            // The interpolated state is as accurate as the steps (x = cos t).
+            assert!((rk.state()[0] - t.cos()).abs() < 1e-8, "t = {t}");
+            assert!((rk.state()[1] + t.sin()).abs() < 1e-7, "t = {t}");
         }
-        assert_eq!(rk.statistics().steps, 7 * 4);
+        // 0.7 s in steps of 0.03 s: 24 steps, the last reaching past 0.7 s.
+        assert_eq!(rk.statistics().steps, 24);
     }
 
     #[test]

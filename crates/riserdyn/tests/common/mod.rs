@@ -68,3 +68,33 @@ pub fn paper_seabed() -> Seabed {
 pub fn mean(x: &[f64]) -> f64 {
     x.iter().sum::<f64>() / x.len() as f64
 }
+
+/// The paper's flow (MODEL-NOTES 2.1): U_m = 6 m/s, 1e6 Pa over the external pressure at
+/// the lower pin, commercial-steel roughness, contents in the inertia, no Coriolis term.
+pub fn paper_flow() -> Flow {
+    Flow {
+        velocity: 6.0,
+        inlet_overpressure: 1e6,
+        roughness: 4.5e-5,
+        in_inertia: true,
+        coriolis: false,
+    }
+}
+
+/// Slug flow of model 1 with wavelength `wavelength` (m): liquid 900, gas 500 kg/m³.
+pub fn slug(wavelength: f64) -> Contents {
+    Contents::Slug {
+        liquid_density: 900.0,
+        gas_density: 500.0,
+        model: SlugModel::Constant { wavelength },
+        flow: paper_flow(),
+    }
+}
+
+/// The paper's T6 contents: constant density 700 kg/m³.
+pub fn steady(density: f64) -> Contents {
+    Contents::Steady {
+        density,
+        flow: paper_flow(),
+    }
+}
