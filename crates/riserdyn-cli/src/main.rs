@@ -4,6 +4,8 @@
 //! are kept); 2 bad input (case file, overrides, arguments); 3 an I/O failure.
 
 mod progress;
+mod report;
+mod study;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -53,6 +55,22 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         overrides: Vec<String>,
     },
+    /// Run a study: the built-in `paper` or `paper-corrected` (the paper's 14 cases), or a
+    /// study file. Writes one results directory per case and `study/` with the figures
+    /// and report.md / report.html.
+    Study {
+        /// `paper`, `paper-corrected`, or a study file (TOML).
+        study: String,
+        /// Output directory (default: study-<name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Cases run in parallel (default: the number of cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+    },
     /// Write the fully commented default case file (the paper's riser) to PATH.
     Init {
         /// Where to write it.
@@ -95,6 +113,12 @@ fn main() -> ExitCode {
         } => run(case.as_deref(), &out, &overrides, quiet),
         Command::Check { case, overrides } => check(&case, &overrides),
         Command::Init { path, force } => init(&path, force),
+        Command::Study {
+            study,
+            out,
+            jobs,
+            quiet,
+        } => run_study(&study, out, jobs, quiet),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -201,6 +225,41 @@ fn run(case: Option<&Path>, out: &Path, overrides: &[String], quiet: bool) -> Re
             ),
         }),
     }
+}
+
+fn run_study(
+    name: &str,
+    out: Option<PathBuf>,
+    jobs: Option<usize>,
+    quiet: bool,
+) -> Result<(), Failure> {
+    let study = riserdyn_io::study::load_study(name).map_err(|e| input(anyhow::anyhow!("{e}")))?;
+    let out = out.unwrap_or_else(|| PathBuf::from(format!("study-{}", study.name)));
+    let jobs = jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .max(1);
+    let outcome = study::run_study(&study, &out, jobs, quiet).map_err(|e| Failure {
+        code: 1,
+        error: anyhow::anyhow!(e),
+    })?;
+    let dir = study::study_dir(&out);
+    report::write(&dir, &study, &outcome)
+        .with_context(|| format!("writing the report into {}", dir.display()))
+        .map_err(io)?;
+    for c in &outcome.cases {
+        if let Some(e) = &c.error {
+            eprintln!("warning: case {} stopped early: {e}", c.name);
+        }
+    }
+    println!(
+        "study {}: {} cases in {:.2} s wall on {} threads; report in {}",
+        outcome.name,
+        outcome.cases.len(),
+        outcome.wall_time,
+        outcome.jobs,
+        dir.join("report.html").display()
+    );
+    Ok(())
 }
 
 fn summary(

@@ -19,6 +19,7 @@ pub mod integrate;
 pub mod loads;
 pub mod model;
 pub mod output;
+pub mod post;
 pub mod simulation;
 pub mod vec2;
 

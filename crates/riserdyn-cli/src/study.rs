@@ -1,0 +1,225 @@
+//! `riserdyn study`: run every case of a study in parallel (one results directory per
+//! case), then write the study's figures and report.
+//!
+//! Each case runs on one thread from start to end, so its results do not depend on the
+//! number of threads (tested: identical files with 1 and 2 jobs).
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use riserdyn::model::{Case, Contents, SlugModel};
+use riserdyn::output::{RecordError, Recorder, Sample};
+use riserdyn::post::collect::{Collector, Tee};
+use riserdyn::{RunReport, Simulation};
+use riserdyn_io::results::{ResultsLayout, ResultsWriter};
+use riserdyn_io::study::{Study, StudyCase};
+
+/// What one case of a study produced.
+#[derive(Debug)]
+#[allow(dead_code)] // TODO(report): every field is read by the report being written
+pub struct CaseOutcome {
+    /// Short name (T1, TB3, ...).
+    pub name: String,
+    /// Description from the study file.
+    pub description: String,
+    /// The case as run.
+    pub case: Case,
+    /// The forcing frequencies to look for in its spectra: (what, Hz).
+    pub forcing: Vec<(String, f64)>,
+    /// Histories, statistics along the riser and configurations.
+    pub collected: Collector,
+    /// Solver statistics.
+    pub report: RunReport,
+    /// The error that stopped the run early, if any.
+    pub error: Option<String>,
+    /// Warnings of the simulation.
+    pub warnings: Vec<String>,
+    /// Wall time of the run, s.
+    pub wall_time: f64,
+    /// Unstretched arc length of each node, m.
+    pub arc_length_node: Vec<f64>,
+    /// The initial catenary's laid length on the seabed, m.
+    pub laid_length: f64,
+}
+
+/// A whole study's results.
+#[derive(Debug)]
+pub struct StudyOutcome {
+    /// Name of the study.
+    pub name: String,
+    /// Title.
+    pub title: String,
+    /// Start-up time excluded from statistics and spectra, s.
+    pub start_up: f64,
+    /// The cases, in study order.
+    pub cases: Vec<CaseOutcome>,
+    /// Wall time of the whole study, s.
+    pub wall_time: f64,
+    /// Threads used.
+    pub jobs: usize,
+}
+
+/// The forcing frequencies of a case: the wave's and the slugs' (U_m / L_s, or the range
+/// of model 2), Hz.
+pub fn forcing_frequencies(case: &Case) -> Vec<(String, f64)> {
+    let mut f = Vec::new();
+    if let Some(w) = case.waves.as_ref().filter(|w| w.height > 0.0) {
+        f.push(("wave".to_string(), 1.0 / w.period));
+    }
+    if let Contents::Slug { model, flow, .. } = &case.contents {
+        match model {
+            SlugModel::Constant { wavelength } => {
+                f.push(("slug".into(), flow.velocity / wavelength))
+            }
+            SlugModel::Inclination {
+                wavelength_min,
+                wavelength_max,
+                ..
+            } => {
+                f.push(("slug (slowest)".into(), flow.velocity / wavelength_max));
+                f.push(("slug (fastest)".into(), flow.velocity / wavelength_min));
+            }
+        }
+    }
+    f
+}
+
+/// Advances a shared progress bar by the simulated time.
+struct Progress<'a> {
+    bar: &'a ProgressBar,
+    last: f64,
+}
+
+impl Recorder for Progress<'_> {
+    fn record(&mut self, s: &Sample<'_>) -> Result<(), RecordError> {
+        let step = ((s.time - self.last) * 1e3).round().max(0.0) as u64;
+        self.bar.inc(step);
+        self.last = s.time;
+        Ok(())
+    }
+}
+
+fn run_case(
+    c: &StudyCase,
+    dir: &Path,
+    start_up: f64,
+    snapshots: &[f64],
+    bar: &ProgressBar,
+) -> Result<CaseOutcome, String> {
+    let case = &c.loaded.case;
+    let sim = Simulation::new(case).map_err(|e| format!("case {}: {e}", c.name))?;
+    let layout = ResultsLayout {
+        case_name: case.name.clone(),
+        arc_length_node: sim.arc_lengths(),
+        planned_records: sim.output_times().len(),
+    };
+    let writer = ResultsWriter::create(&dir.join(&c.name), &layout)
+        .map_err(|e| format!("case {}: {e}", c.name))?;
+    let collector = Collector::new(case.riser.elements, start_up, snapshots.to_vec());
+    let mut recorder = Tee(Tee(writer, collector), Progress { bar, last: 0.0 });
+    let start = Instant::now();
+    let outcome = sim.run(&mut recorder);
+    let wall_time = start.elapsed().as_secs_f64();
+    let Tee(Tee(writer, collected), _) = recorder;
+    let (report, error) = match outcome {
+        Ok(r) => (r, None),
+        Err(f) => (f.report, Some(f.error.to_string())),
+    };
+    let summary = crate::summary(
+        &c.loaded,
+        &sim,
+        &report,
+        if error.is_some() {
+            "failed"
+        } else {
+            "completed"
+        },
+        error.as_deref(),
+        wall_time,
+    );
+    writer
+        .finish(&summary)
+        .map_err(|e| format!("case {}: {e}", c.name))?;
+    Ok(CaseOutcome {
+        name: c.name.clone(),
+        description: c.description.clone(),
+        forcing: forcing_frequencies(case),
+        case: case.clone(),
+        collected,
+        report,
+        error,
+        warnings: sim.warnings().to_vec(),
+        wall_time,
+        arc_length_node: sim.arc_lengths(),
+        laid_length: sim.catenary().laid_length(),
+    })
+}
+
+/// Runs every case of `study` on `jobs` threads, writing `out/<case>/`; shows progress
+/// on stderr when it is a terminal.
+pub fn run_study(
+    study: &Study,
+    out: &Path,
+    jobs: usize,
+    quiet: bool,
+) -> Result<StudyOutcome, String> {
+    let total_ms: u64 = study
+        .cases
+        .iter()
+        .map(|c| (c.loaded.case.simulation.duration * 1e3).round() as u64)
+        .sum();
+    let bar = if !quiet && std::io::stderr().is_terminal() {
+        let bar = ProgressBar::new(total_ms);
+        bar.set_style(
+            ProgressStyle::with_template("{bar:40} {msg}  simulated {pos}/{len} ms, ETA {eta}")
+                .expect("valid template"),
+        );
+        bar
+    } else {
+        ProgressBar::hidden()
+    };
+    let done = AtomicUsize::new(0);
+    let running = AtomicUsize::new(0);
+    let n = study.cases.len();
+    let message = |done: usize, running: usize| format!("{done}/{n} cases done, {running} running");
+    bar.set_message(message(0, 0));
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .build()
+        .map_err(|e| e.to_string())?;
+    let start = Instant::now();
+    let results: Vec<Result<CaseOutcome, String>> = pool.install(|| {
+        study
+            .cases
+            .par_iter()
+            .map(|c| {
+                let r = running.fetch_add(1, Ordering::SeqCst) + 1;
+                bar.set_message(message(done.load(Ordering::SeqCst), r));
+                let outcome = run_case(c, out, study.start_up, &study.snapshots, &bar);
+                let r = running.fetch_sub(1, Ordering::SeqCst) - 1;
+                let d = done.fetch_add(1, Ordering::SeqCst) + 1;
+                bar.set_message(message(d, r));
+                outcome
+            })
+            .collect()
+    });
+    bar.finish_and_clear();
+    let cases = results.into_iter().collect::<Result<Vec<_>, _>>()?;
+    Ok(StudyOutcome {
+        name: study.name.clone(),
+        title: study.title.clone(),
+        start_up: study.start_up,
+        cases,
+        wall_time: start.elapsed().as_secs_f64(),
+        jobs,
+    })
+}
+
+/// The study directory: `out/study`.
+pub fn study_dir(out: &Path) -> PathBuf {
+    out.join("study")
+}
