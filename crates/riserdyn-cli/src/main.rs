@@ -3,6 +3,8 @@
 //! Exit codes: 0 success; 1 the simulation failed (diverged; results up to the failure
 //! are kept); 2 bad input (case file, overrides, arguments); 3 an I/O failure.
 
+mod figures;
+mod modes_cmd;
 mod progress;
 mod report;
 mod study;
@@ -71,6 +73,22 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
+    /// Static equilibrium and natural frequencies of a case (the embedded default case if
+    /// none): prints frequencies and periods, writes modes.json (with the mode shapes)
+    /// and modes.csv, and for slug flow ranks the modes its slug load drives.
+    Modes {
+        /// Case file (TOML); omitted: the embedded default case.
+        case: Option<PathBuf>,
+        /// How many of the lowest modes to report.
+        #[arg(long, default_value_t = 20)]
+        count: usize,
+        /// Output directory.
+        #[arg(long, default_value = "modes")]
+        out: PathBuf,
+        /// Override a case key by its dotted path (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        overrides: Vec<String>,
+    },
     /// Write the fully commented default case file (the paper's riser) to PATH.
     Init {
         /// Where to write it.
@@ -119,6 +137,12 @@ fn main() -> ExitCode {
             jobs,
             quiet,
         } => run_study(&study, out, jobs, quiet),
+        Command::Modes {
+            case,
+            count,
+            out,
+            overrides,
+        } => modes(case.as_deref(), count, &out, &overrides),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -225,6 +249,27 @@ fn run(case: Option<&Path>, out: &Path, overrides: &[String], quiet: bool) -> Re
             ),
         }),
     }
+}
+
+fn modes(
+    case: Option<&Path>,
+    count: usize,
+    out: &Path,
+    overrides: &[String],
+) -> Result<(), Failure> {
+    let loaded = load(case, overrides)?;
+    let sim = Simulation::new(&loaded.case).map_err(input)?;
+    warn(&sim);
+    let analysis = modes_cmd::analyse(&sim, count.max(1)).map_err(|e| Failure {
+        code: 1,
+        error: anyhow::anyhow!(e),
+    })?;
+    print!("{}", modes_cmd::to_text(&analysis));
+    modes_cmd::write(out, &loaded, &analysis)
+        .with_context(|| format!("writing {}", out.display()))
+        .map_err(io)?;
+    println!("wrote {}/modes.json and modes.csv", out.display());
+    Ok(())
 }
 
 fn run_study(

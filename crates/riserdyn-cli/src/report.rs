@@ -1,20 +1,1819 @@
-//! The study report (placeholder: being written).
+//! The study report: the figures ([`crate::figures`]), `report.md`, a self-contained
+//! `report.html` (figures embedded), `summary.json` with the per-case numbers, and the
+//! paper's findings (MODEL-NOTES section 5) checked against those numbers.
+//!
+//! Every number is computed here from the outcome, over the samples from the start-up
+//! on, cut to whole wave periods (the analysis window).
 
-use std::path::Path;
+use std::io;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
 
+use base64::Engine as _;
+use rayon::prelude::*;
+use riserdyn::model::{Case, Contents, SlugModel};
+use riserdyn::post::spectrum::{amplitude_spectrum, peaks, welch_psd, Peak, Spectrum};
+use riserdyn::post::stats::{summarize, Summary};
+use riserdyn::vec2::Vec2;
 use riserdyn_io::study::Study;
+use serde_json::{json, Value};
 
-use crate::study::StudyOutcome;
+use crate::figures::{self, Figure};
+use crate::study::{CaseOutcome, StudyOutcome};
 
-/// Writes the study's figures and report into `dir`.
-pub fn write(dir: &Path, _study: &Study, outcome: &StudyOutcome) -> std::io::Result<()> {
-    std::fs::create_dir_all(dir)?;
-    let mut md = format!("# {}\n\n", outcome.title);
-    for c in &outcome.cases {
-        md.push_str(&format!(
-            "- {} ({}): {} steps, after {} s\n",
-            c.name, c.description, c.report.statistics.steps, outcome.start_up
-        ));
+/// Newtons per kilonewton (the report's unit of force; kN m for moments).
+pub const N_PER_KN: f64 = 1e3;
+/// Spectral peaks listed per case.
+const PEAKS: usize = 3;
+/// Peaks are looked for above this frequency, Hz (below it: the start-up's slow decay).
+const PEAK_MIN_FREQUENCY: f64 = 0.02;
+/// Peaks closer than this to a larger one are not listed, Hz.
+const PEAK_SEPARATION: f64 = 0.02;
+/// A spectral line is present when its amplitude is at least this many times the median
+/// amplitude of its neighbourhood.
+const LINE_PROMINENCE: f64 = 10.0;
+/// The neighbourhood of a line: frequencies within this of it (the line's own ±3 bins
+/// excepted), Hz.
+const NEIGHBOURHOOD: f64 = 0.1;
+/// Broadband fraction: a Welch bin is part of a line when it exceeds this many times the
+/// median density within ±`LINE_WINDOW` Hz; the line takes its ±2 bins (Hann main lobe).
+const LINE_FACTOR: f64 = 10.0;
+const LINE_WINDOW: f64 = 0.25;
+/// A node is off the seabed when it is more than this above it, m.
+const TOUCHDOWN_TOLERANCE: f64 = 0.01;
+/// The touchdown region for the bending-moment gradient: within this of the touchdown, m.
+const TOUCHDOWN_REGION: f64 = 50.0;
+/// Moments (kN m) and their gradients are written with 3 significant digits.
+const MOMENT: i32 = -3;
+/// "Practically the same" mean top tension: spread (max − min) / mean at most this.
+const SAME_MEAN: f64 = 0.02;
+/// "Much lower" mean top tension without contents: at most this fraction of the others.
+const MUCH_LOWER: f64 = 0.75;
+
+// ---- Analysis ------------------------------------------------------------------------
+
+/// A forcing frequency looked for in the top tension's amplitude spectrum.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Line {
+    /// What forces it (wave, 2× wave, slug).
+    pub what: String,
+    /// Frequency, Hz.
+    pub frequency: f64,
+    /// Largest amplitude within ±1 bin of it, kN.
+    pub amplitude: f64,
+    /// Amplitude over the median amplitude of its neighbourhood.
+    pub prominence: f64,
+    /// It is one of the listed largest peaks.
+    pub in_peaks: bool,
+}
+
+/// What the report says about one case.
+#[derive(Clone, Debug)]
+pub struct CaseNumbers {
+    /// Top and bottom effective tension over the analysis window, kN.
+    pub top: Option<Summary>,
+    /// See `top`.
+    pub bottom: Option<Summary>,
+    /// Amplitude spectra of the top and bottom tension over the window, kN.
+    pub top_spectrum: Spectrum,
+    /// See `top_spectrum`.
+    pub bottom_spectrum: Spectrum,
+    /// The largest peaks of the top tension's spectrum, kN.
+    pub peaks: Vec<Peak>,
+    /// The forcing frequencies: (what, Hz), the wave's first harmonic included.
+    pub expected: Vec<(String, f64)>,
+    /// The top tension's spectrum at each expected frequency.
+    pub lines: Vec<Line>,
+    /// Fraction of the top tension's variance outside spectral lines.
+    pub broadband: Option<f64>,
+    /// RMS of the top tension minus its wave-period phase average, kN.
+    pub wave_residual: Option<f64>,
+    /// Largest max − min effective tension along the riser, kN, and where (arc length, m).
+    pub tension_range: Option<(f64, f64)>,
+    /// The same beyond the touchdown (the suspended part; the whole riser when free
+    /// hanging).
+    pub tension_range_suspended: Option<(f64, f64)>,
+    /// Largest max − min bending moment along the riser, kN m, and where (m).
+    pub moment_range: Option<(f64, f64)>,
+    /// Largest mean effective tension along the riser, kN.
+    pub mean_tension_max: Option<f64>,
+    /// Largest |mean bending moment| along the riser, kN m.
+    pub mean_moment_max: Option<f64>,
+    /// Arc length of the first node off the seabed in the last configuration, m.
+    pub touchdown: Option<f64>,
+    /// Largest |dM/ds| of the mean moment within the touchdown region and elsewhere
+    /// (end elements excepted), kN m / m.
+    pub moment_gradient: Option<(f64, f64)>,
+    /// Largest node displacement between the first and the last configuration, m.
+    pub displacement: Option<f64>,
+}
+
+/// The median of `v` (None if empty); reorders `v`.
+fn median(v: &mut [f64]) -> Option<f64> {
+    if v.is_empty() {
+        return None;
     }
-    std::fs::write(dir.join("report.md"), md)
+    v.sort_by(f64::total_cmp);
+    Some(v[v.len() / 2])
+}
+
+/// The amplitude of `s` at `f` (largest value within ±1 bin) and its prominence (over the
+/// median value within ±`NEIGHBOURHOOD` Hz, ±3 bins and the zero bin excepted).
+pub fn line_at(s: &Spectrum, f: f64) -> Option<(f64, f64)> {
+    let df = *s.frequency.get(1)?;
+    let k0 = (f / df).round() as usize;
+    if k0 + 1 >= s.value.len() {
+        return None;
+    }
+    let amplitude = s.value[k0.saturating_sub(1)..=k0 + 1]
+        .iter()
+        .fold(0.0f64, |a, &b| a.max(b));
+    let w = ((NEIGHBOURHOOD / df).round() as usize).max(4);
+    let mut around: Vec<f64> = (k0.saturating_sub(w).max(1)..=(k0 + w).min(s.value.len() - 1))
+        .filter(|k| k.abs_diff(k0) > 3)
+        .map(|k| s.value[k])
+        .collect();
+    let background = median(&mut around)?;
+    Some((amplitude, amplitude / background))
+}
+
+/// The fraction of the variance in a power spectral density that is not in lines: a bin
+/// is a line's when it exceeds `LINE_FACTOR` times the median within ±`LINE_WINDOW` Hz,
+/// with its ±2 neighbours; the zero bin is left out.
+pub fn broadband_fraction(psd: &Spectrum) -> Option<f64> {
+    let v = &psd.value;
+    let df = *psd.frequency.get(1)?;
+    let n = v.len();
+    let w = ((LINE_WINDOW / df).round() as usize).max(3);
+    let mut line = vec![false; n];
+    for k in 1..n {
+        let mut around = v[k.saturating_sub(w).max(1)..=(k + w).min(n - 1)].to_vec();
+        if v[k] > LINE_FACTOR * median(&mut around)? {
+            line[k.saturating_sub(2).max(1)..=(k + 2).min(n - 1)].fill(true);
+        }
+    }
+    let total: f64 = v[1..].iter().sum();
+    let lines: f64 = (1..n).filter(|&k| line[k]).map(|k| v[k]).sum();
+    (total > 0.0).then(|| 1.0 - lines / total)
+}
+
+/// RMS of `x` minus its phase average over whole periods of `period` samples.
+pub fn periodic_residual_rms(x: &[f64], period: usize) -> f64 {
+    let mut sum = vec![0.0; period];
+    let mut count = vec![0usize; period];
+    for (i, v) in x.iter().enumerate() {
+        sum[i % period] += v;
+        count[i % period] += 1;
+    }
+    let r2: f64 = x
+        .iter()
+        .enumerate()
+        .map(|(i, v)| (v - sum[i % period] / count[i % period] as f64).powi(2))
+        .sum();
+    (r2 / x.len() as f64).sqrt()
+}
+
+/// Arc length (m) of the first node more than `TOUCHDOWN_TOLERANCE` above a seabed at
+/// `depth`, counting from the lower pin; None when the riser does not reach it.
+pub fn touchdown(positions: &[Vec2], arc: &[f64], depth: f64) -> Option<f64> {
+    let level = -depth + TOUCHDOWN_TOLERANCE;
+    if positions.first()?.y > level {
+        return None;
+    }
+    positions
+        .iter()
+        .position(|p| p.y > level)
+        .and_then(|k| arc.get(k).copied())
+}
+
+/// Largest |dM/ds| of `moment` (at the nodes' arc lengths `arc`) within
+/// `TOUCHDOWN_REGION` of `td` and elsewhere, the two end elements left out.
+pub fn moment_gradient(arc: &[f64], moment: &[f64], td: f64) -> Option<(f64, f64)> {
+    let n = arc.len().min(moment.len());
+    let (mut near, mut far) = (None::<f64>, None::<f64>);
+    for k in 1..n.saturating_sub(2) {
+        let g = ((moment[k + 1] - moment[k]) / (arc[k + 1] - arc[k])).abs();
+        let mid = 0.5 * (arc[k] + arc[k + 1]);
+        let slot = if (mid - td).abs() <= TOUCHDOWN_REGION {
+            &mut near
+        } else {
+            &mut far
+        };
+        *slot = Some(slot.map_or(g, |v| v.max(g)));
+    }
+    Some((near?, far?))
+}
+
+/// Samples per wave period when the output interval divides it.
+fn wave_period_samples(c: &CaseOutcome, dt: f64) -> Option<usize> {
+    let w = c.case.waves.as_ref().filter(|w| w.height > 0.0)?;
+    let p = (w.period / dt).round();
+    (p >= 2.0 && (p * dt - w.period).abs() < 1e-6 * w.period).then_some(p as usize)
+}
+
+/// The largest value of `f(summary)` along the riser and where (at `arc`).
+fn largest(arc: &[f64], s: &[Summary], f: impl Fn(&Summary) -> f64) -> Option<(f64, f64)> {
+    arc.iter()
+        .zip(s)
+        .map(|(a, s)| (f(s), *a))
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+}
+
+/// The numbers of one case, over the samples from `start_up` on.
+pub fn analyse(c: &CaseOutcome, start_up: f64) -> CaseNumbers {
+    let col = &c.collected;
+    let t = &col.time;
+    let dt = if t.len() >= 2 {
+        t[1] - t[0]
+    } else {
+        c.case.simulation.output_interval
+    };
+    let period = wave_period_samples(c, dt);
+    let first = t
+        .iter()
+        .position(|&v| v >= start_up - 1e-9)
+        .unwrap_or(t.len());
+    let mut n = t.len() - first;
+    if let Some(p) = period.filter(|&p| n >= p) {
+        n = n / p * p;
+    }
+    let kn = |x: &[f64]| -> Vec<f64> { x[first..first + n].iter().map(|v| v / N_PER_KN).collect() };
+    let (top, bottom) = (kn(&col.top_tension), kn(&col.bottom_tension));
+    let spectrum = |x: &[f64]| {
+        if x.len() >= 8 {
+            amplitude_spectrum(x, dt)
+        } else {
+            Spectrum {
+                frequency: Vec::new(),
+                value: Vec::new(),
+            }
+        }
+    };
+    let (top_spectrum, bottom_spectrum) = (spectrum(&top), spectrum(&bottom));
+    let top_peaks = if top_spectrum.value.len() >= 3 {
+        peaks(&top_spectrum, PEAKS, PEAK_MIN_FREQUENCY, PEAK_SEPARATION)
+    } else {
+        Vec::new()
+    };
+    let mut expected = c.forcing.clone();
+    if let Some(i) = expected.iter().position(|(w, _)| w == "wave") {
+        expected.insert(i + 1, ("2× wave".into(), 2.0 * expected[i].1));
+    }
+    let df = top_spectrum.frequency.get(1).copied().unwrap_or(0.0);
+    let lines = expected
+        .iter()
+        .filter_map(|(what, f)| {
+            let (amplitude, prominence) = line_at(&top_spectrum, *f)?;
+            Some(Line {
+                what: what.clone(),
+                frequency: *f,
+                amplitude,
+                prominence,
+                in_peaks: top_peaks
+                    .iter()
+                    .any(|p| (p.frequency - f).abs() <= 1.5 * df),
+            })
+        })
+        .collect();
+    let segment = match period {
+        Some(p) => n / 3 / p * p,
+        None => n / 3,
+    };
+    let broadband = (segment >= 8)
+        .then(|| broadband_fraction(&welch_psd(&top, dt, segment)))
+        .flatten();
+    let wave_residual = period
+        .filter(|&p| n >= 2 * p)
+        .map(|p| periodic_residual_rms(&top, p));
+    let (tension, moment) = (col.tension.summary(), col.moment.summary());
+    let element_arc: Vec<f64> = c
+        .arc_length_node
+        .windows(2)
+        .map(|w| 0.5 * (w[0] + w[1]))
+        .collect();
+    let scaled = |v: Option<(f64, f64)>| v.map(|(x, s)| (x / N_PER_KN, s));
+    let mean_moment: Vec<f64> = moment.iter().map(|s| s.mean / N_PER_KN).collect();
+    let last = col.snapshots.last();
+    let touchdown = c
+        .case
+        .seabed
+        .as_ref()
+        .zip(last)
+        .and_then(|(bed, (_, pos))| touchdown(pos, &c.arc_length_node, bed.depth));
+    let from = touchdown.unwrap_or(f64::NEG_INFINITY);
+    let (arc, suspended): (Vec<f64>, Vec<Summary>) = element_arc
+        .iter()
+        .zip(&tension)
+        .filter(|(a, _)| **a > from)
+        .map(|(a, s)| (*a, *s))
+        .unzip();
+    CaseNumbers {
+        top: summarize(&top),
+        bottom: summarize(&bottom),
+        top_spectrum,
+        bottom_spectrum,
+        peaks: top_peaks,
+        expected,
+        lines,
+        broadband,
+        wave_residual,
+        tension_range: scaled(largest(&element_arc, &tension, Summary::range)),
+        tension_range_suspended: scaled(largest(&arc, &suspended, Summary::range)),
+        moment_range: scaled(largest(&c.arc_length_node, &moment, Summary::range)),
+        mean_tension_max: largest(&element_arc, &tension, |s| s.mean).map(|v| v.0 / N_PER_KN),
+        mean_moment_max: largest(&c.arc_length_node, &moment, |s| s.mean.abs())
+            .map(|v| v.0 / N_PER_KN),
+        touchdown,
+        moment_gradient: touchdown
+            .and_then(|td| moment_gradient(&c.arc_length_node, &mean_moment, td)),
+        displacement: col.snapshots.first().zip(last).map(|((_, a), (_, b))| {
+            a.iter()
+                .zip(b)
+                .map(|(p, q)| (*q - *p).norm())
+                .fold(0.0, f64::max)
+        }),
+    }
+}
+
+// ---- summary.json ----------------------------------------------------------------------
+
+fn summary_json(s: &Option<Summary>) -> Value {
+    s.map_or(
+        Value::Null,
+        |s| json!({"mean": s.mean, "min": s.min, "max": s.max, "range": s.range()}),
+    )
+}
+
+fn line_amplitude(n: &CaseNumbers, what: &str) -> Option<f64> {
+    n.lines.iter().find(|l| l.what == what).map(|l| l.amplitude)
+}
+
+fn case_json(c: &CaseOutcome, n: &CaseNumbers) -> Value {
+    let s = c.report.statistics;
+    json!({
+        "name": c.name,
+        "description": c.description,
+        "seabed": c.case.seabed.is_some(),
+        "forcing": c.forcing.iter()
+            .map(|(w, f)| json!({"what": w, "frequency_hz": f}))
+            .collect::<Vec<_>>(),
+        "top_tension_kn": summary_json(&n.top),
+        "bottom_tension_kn": summary_json(&n.bottom),
+        "top_peaks": n.peaks.iter()
+            .map(|p| json!({"frequency_hz": p.frequency, "amplitude_kn": p.value}))
+            .collect::<Vec<_>>(),
+        "lines": n.lines.iter().map(|l| json!({
+            "what": l.what, "frequency_hz": l.frequency, "amplitude_kn": l.amplitude,
+            "prominence": l.prominence, "in_top_peaks": l.in_peaks,
+        })).collect::<Vec<_>>(),
+        "wave_line_kn": line_amplitude(n, "wave"),
+        "slug_line_kn": line_amplitude(n, "slug"),
+        "broadband_fraction": n.broadband,
+        "wave_residual_rms_kn": n.wave_residual,
+        "tension_range_max_kn": n.tension_range.map(|v| v.0),
+        "tension_range_max_at_m": n.tension_range.map(|v| v.1),
+        "tension_range_max_suspended_kn": n.tension_range_suspended.map(|v| v.0),
+        "moment_range_max_knm": n.moment_range.map(|v| v.0),
+        "moment_range_max_at_m": n.moment_range.map(|v| v.1),
+        "mean_tension_max_kn": n.mean_tension_max,
+        "mean_moment_abs_max_knm": n.mean_moment_max,
+        "laid_length_m": c.laid_length,
+        "touchdown_m": n.touchdown,
+        "moment_gradient_touchdown_kn": n.moment_gradient.map(|v| v.0),
+        "moment_gradient_elsewhere_kn": n.moment_gradient.map(|v| v.1),
+        "max_displacement_m": n.displacement,
+        "steps": s.steps,
+        "rejected_steps": s.rejected_steps,
+        "force_evaluations": s.force_evaluations,
+        "time_step_s": c.report.time_step,
+        "end_time_s": c.report.end_time,
+        "wall_time_s": c.wall_time,
+        "warnings": c.warnings,
+        "error": c.error,
+    })
+}
+
+// ---- A small document model, written as Markdown and as HTML ---------------------------
+
+enum Block {
+    Heading(usize, String),
+    Para(String),
+    List(Vec<String>),
+    Table(Vec<String>, Vec<Vec<String>>),
+    /// Figure file (without extension), caption.
+    Figure(String, String),
+    Pre(String),
+}
+
+fn table(head: &[&str], rows: Vec<Vec<String>>) -> Block {
+    Block::Table(head.iter().map(|h| h.to_string()).collect(), rows)
+}
+
+fn markdown(blocks: &[Block]) -> String {
+    let mut md = String::new();
+    let row = |cells: &[String]| {
+        format!(
+            "| {} |\n",
+            cells
+                .iter()
+                .map(|c| c.replace('|', "\\|"))
+                .collect::<Vec<_>>()
+                .join(" | ")
+        )
+    };
+    for b in blocks {
+        match b {
+            Block::Heading(level, t) => md += &format!("{} {t}\n\n", "#".repeat(*level)),
+            Block::Para(t) => md += &format!("{t}\n\n"),
+            Block::List(items) => {
+                items.iter().for_each(|i| md += &format!("- {i}\n"));
+                md += "\n";
+            }
+            Block::Table(head, rows) => {
+                md += &row(head);
+                md += &row(&vec!["---".to_string(); head.len()]);
+                rows.iter().for_each(|r| md += &row(r));
+                md += "\n";
+            }
+            Block::Figure(file, caption) => {
+                md += &format!(
+                "![{file}](figures/{file}.png)\n\n*{caption}* (also [SVG](figures/{file}.svg))\n\n"
+            )
+            }
+            Block::Pre(t) => md += &format!("```\n{t}\n```\n\n"),
+        }
+    }
+    md
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// Escapes `s` and turns `**bold**` and `` `code` `` into HTML.
+fn inline(s: &str) -> String {
+    let mut out = String::new();
+    for (i, part) in escape(s).split("**").enumerate() {
+        let code: String = part
+            .split('`')
+            .enumerate()
+            .map(|(j, p)| {
+                if j % 2 == 1 {
+                    format!("<code>{p}</code>")
+                } else {
+                    p.to_string()
+                }
+            })
+            .collect();
+        out += &if i % 2 == 1 {
+            format!("<strong>{code}</strong>")
+        } else {
+            code
+        };
+    }
+    out
+}
+
+const CSS: &str = "\
+body{font-family:sans-serif;max-width:1250px;margin:2em auto;padding:0 1em;line-height:1.45;\
+color:#222}table{border-collapse:collapse;margin:1em 0;font-size:.9em}th,td{border:1px solid \
+#bbb;padding:.25em .55em;text-align:left;vertical-align:top}th{background:#eee}\
+tr:nth-child(even) td{background:#fafafa}figure{margin:1.5em 0}figure img{max-width:100%;\
+border:1px solid #ddd}figcaption{font-style:italic;margin-top:.4em}code,pre{background:#f4f4f4}\
+pre{padding:.8em;overflow-x:auto;font-size:.85em}h2{border-bottom:1px solid #ccc}";
+
+fn html(title: &str, blocks: &[Block], figure_dir: &Path) -> io::Result<String> {
+    let mut h = format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <title>{}</title>\n<style>{CSS}</style>\n</head>\n<body>\n",
+        escape(title)
+    );
+    let cells = |tag: &str, r: &[String]| {
+        r.iter()
+            .map(|c| format!("<{tag}>{}</{tag}>", inline(c)))
+            .collect::<String>()
+    };
+    for b in blocks {
+        match b {
+            Block::Heading(level, t) => h += &format!("<h{level}>{}</h{level}>\n", inline(t)),
+            Block::Para(t) => h += &format!("<p>{}</p>\n", inline(t)),
+            Block::List(items) => {
+                h += &format!(
+                    "<ul>{}</ul>\n",
+                    items
+                        .iter()
+                        .map(|i| format!("<li>{}</li>", inline(i)))
+                        .collect::<String>()
+                )
+            }
+            Block::Table(head, rows) => {
+                h += &format!(
+                    "<table><thead><tr>{}</tr></thead><tbody>",
+                    cells("th", head)
+                );
+                rows.iter()
+                    .for_each(|r| h += &format!("<tr>{}</tr>", cells("td", r)));
+                h += "</tbody></table>\n";
+            }
+            Block::Figure(file, caption) => {
+                let png = std::fs::read(figure_dir.join(format!("{file}.png")))?;
+                let data = base64::engine::general_purpose::STANDARD.encode(png);
+                h += &format!(
+                    "<figure><img alt=\"{file}\" src=\"data:image/png;base64,{data}\">\
+                     <figcaption>{}</figcaption></figure>\n",
+                    inline(caption)
+                );
+            }
+            Block::Pre(t) => h += &format!("<pre>{}</pre>\n", escape(t)),
+        }
+    }
+    h += "</body>\n</html>\n";
+    Ok(h)
+}
+
+// ---- Formatting ------------------------------------------------------------------------
+
+/// `v` with `digits` decimals, or with −`digits` significant digits when negative.
+fn f(v: f64, digits: i32) -> String {
+    if v.is_finite() {
+        let decimals = if digits >= 0 || v == 0.0 {
+            digits.max(0)
+        } else {
+            (-digits - 1 - v.abs().log10().floor() as i32).clamp(0, 8)
+        } as usize;
+        format!("{v:.decimals$}")
+    } else if v.is_nan() {
+        "NaN".into()
+    } else {
+        "∞".into()
+    }
+}
+
+fn opt(v: Option<f64>, decimals: i32) -> String {
+    v.map_or("—".into(), |v| f(v, decimals))
+}
+
+fn at(v: Option<(f64, f64)>, decimals: i32) -> String {
+    v.map_or("—".into(), |(x, s)| {
+        format!("{} at {} m", f(x, decimals), f(s, 0))
+    })
+}
+
+fn yes(b: bool) -> &'static str {
+    if b {
+        "yes"
+    } else {
+        "no"
+    }
+}
+
+/// "reproduced" when every check held, "not reproduced" when none did, else "partly".
+fn verdict(held: usize, of: usize) -> &'static str {
+    match (held, of) {
+        (_, 0) => "not checked (cases missing)",
+        (h, o) if h == o => "reproduced",
+        (0, _) => "not reproduced",
+        _ => "partly",
+    }
+}
+
+fn percent(a: f64, b: f64) -> String {
+    format!("{:+.1} %", 100.0 * (a / b - 1.0))
+}
+
+// ---- Sections --------------------------------------------------------------------------
+
+/// The paper's Table 2 columns for a case: slug wavelength, frequency, period.
+fn slug_columns(case: &Case) -> [String; 3] {
+    match &case.contents {
+        Contents::Slug {
+            model: SlugModel::Constant { wavelength },
+            flow,
+            ..
+        } => {
+            let fr = flow.velocity / wavelength;
+            [f(*wavelength, 2), f(fr, 2), f(1.0 / fr, 2)]
+        }
+        Contents::Slug {
+            model:
+                SlugModel::Inclination {
+                    wavelength_min,
+                    wavelength_max,
+                    ..
+                },
+            flow,
+            ..
+        } => {
+            let (lo, hi) = (
+                flow.velocity / wavelength_max,
+                flow.velocity / wavelength_min,
+            );
+            [
+                format!(
+                    "{}–{} with the inclination (model 2)",
+                    f(*wavelength_min, 2),
+                    f(*wavelength_max, 2)
+                ),
+                format!("{}–{}", f(lo, 2), f(hi, 2)),
+                format!("{}–{}", f(1.0 / hi, 2), f(1.0 / lo, 2)),
+            ]
+        }
+        Contents::Steady { density, .. } => [
+            format!("constant density {density} kg/m³"),
+            "—".into(),
+            "—".into(),
+        ],
+        Contents::None => ["no contents".into(), "—".into(), "—".into()],
+    }
+}
+
+fn cases_section(study: &Study, outcome: &StudyOutcome) -> Vec<Block> {
+    let rows = outcome
+        .cases
+        .iter()
+        .map(|c| {
+            let [l, fr, p] = slug_columns(&c.case);
+            let overrides = study
+                .cases
+                .iter()
+                .find(|s| s.name == c.name)
+                .map(|s| s.overrides.join(" "))
+                .unwrap_or_default();
+            vec![
+                c.name.clone(),
+                c.description.clone(),
+                l,
+                fr,
+                p,
+                c.case
+                    .seabed
+                    .as_ref()
+                    .map_or("none".into(), |b| format!("{} m", b.depth)),
+                f(c.case.riser.poisson_ratio, 2),
+                yes(c.case.contents.flow().is_some_and(|fl| fl.in_inertia)).into(),
+                format!("`{overrides}`"),
+            ]
+        })
+        .collect();
+    vec![
+        Block::Heading(2, "Cases (the paper's Table 2)".into()),
+        table(
+            &[
+                "Case",
+                "Description",
+                "Slug wavelength (m)",
+                "Slug frequency (Hz)",
+                "Slug period (s)",
+                "Seabed depth",
+                "Poisson ν",
+                "Contents in inertia",
+                "Overrides",
+            ],
+            rows,
+        ),
+    ]
+}
+
+fn results_section(outcome: &StudyOutcome, numbers: &[CaseNumbers]) -> Vec<Block> {
+    let both = || outcome.cases.iter().zip(numbers);
+    let mean_range =
+        |s: &Option<Summary>| [opt(s.map(|s| s.mean), 1), opt(s.map(|s| s.range()), 1)];
+    let tensions = both()
+        .map(|(c, n)| {
+            let [tm, tr] = mean_range(&n.top);
+            let [bm, br] = mean_range(&n.bottom);
+            vec![
+                c.name.clone(),
+                tm,
+                tr,
+                bm,
+                br,
+                at(n.tension_range, 1),
+                at(n.moment_range, MOMENT),
+                opt(n.mean_moment_max, MOMENT),
+            ]
+        })
+        .collect();
+    let spectra = both()
+        .map(|(c, n)| {
+            let peaks = n
+                .peaks
+                .iter()
+                .map(|p| format!("{} Hz: {} kN", f(p.frequency, 3), f(p.value, 2)))
+                .collect::<Vec<_>>()
+                .join("; ");
+            let lines = n
+                .lines
+                .iter()
+                .map(|l| {
+                    format!(
+                        "{} {} Hz: {} kN (×{})",
+                        l.what,
+                        f(l.frequency, 3),
+                        f(l.amplitude, 2),
+                        f(l.prominence, 0)
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join("; ");
+            vec![
+                c.name.clone(),
+                peaks,
+                lines,
+                opt(n.broadband, 3),
+                opt(n.wave_residual, 2),
+            ]
+        })
+        .collect();
+    let solver = both()
+        .map(|(c, n)| {
+            let s = c.report.statistics;
+            let laid = c.case.seabed.is_some();
+            vec![
+                c.name.clone(),
+                if laid {
+                    f(c.laid_length, 1)
+                } else {
+                    "—".into()
+                },
+                if laid {
+                    opt(n.touchdown, 1)
+                } else {
+                    "—".into()
+                },
+                s.steps.to_string(),
+                s.rejected_steps.to_string(),
+                s.force_evaluations.to_string(),
+                c.report
+                    .time_step
+                    .map_or("adaptive".into(), |dt| format!("{dt:.3e}")),
+                f(c.report.end_time, 1),
+                f(c.wall_time, 2),
+                if c.error.is_some() {
+                    "failed"
+                } else {
+                    "completed"
+                }
+                .into(),
+            ]
+        })
+        .collect();
+    let mut problems: Vec<String> = Vec::new();
+    for c in &outcome.cases {
+        problems.extend(
+            c.warnings
+                .iter()
+                .map(|w| format!("{}: warning: {w}", c.name)),
+        );
+        problems.extend(
+            c.error
+                .iter()
+                .map(|e| format!("{}: error, the run stopped early: {e}", c.name)),
+        );
+    }
+    let mut blocks = vec![
+        Block::Heading(2, "Results per case".into()),
+        Block::Para(format!(
+            "Statistics over t ≥ {} s (the start-up excluded), cut to whole wave periods; \
+             tensions are effective tensions. Ranges are max − min.",
+            outcome.start_up
+        )),
+        Block::Heading(
+            3,
+            "End tensions and the largest ranges along the riser".into(),
+        ),
+        table(
+            &[
+                "Case",
+                "Mean top (kN)",
+                "Top range (kN)",
+                "Mean bottom (kN)",
+                "Bottom range (kN)",
+                "Largest tension range along the riser (kN)",
+                "Largest moment range along the riser (kN m)",
+                "Largest |mean moment| (kN m)",
+            ],
+            tensions,
+        ),
+        Block::Heading(3, "Spectrum of the top tension".into()),
+        Block::Para(format!(
+            "The {PEAKS} largest peaks of the amplitude spectrum above {PEAK_MIN_FREQUENCY} Hz, \
+             and the spectrum at each expected forcing frequency (×: the amplitude over the \
+             median amplitude within ±{NEIGHBOURHOOD} Hz; a line is present at ×{LINE_PROMINENCE} \
+             or more). Broadband fraction: the share of the top tension's variance outside \
+             spectral lines (Welch density, a line being a bin {LINE_FACTOR} times the median \
+             within ±{LINE_WINDOW} Hz, with its ±2 bins). Wave residual: RMS of the top tension \
+             minus its phase average over the wave period."
+        )),
+        table(
+            &[
+                "Case",
+                "Largest peaks",
+                "At the expected frequencies",
+                "Broadband fraction",
+                "Wave residual RMS (kN)",
+            ],
+            spectra,
+        ),
+        Block::Heading(3, "Touchdown and solver".into()),
+        Block::Para(format!(
+            "Touchdown: arc length from the lower pin of the first node more than \
+             {TOUCHDOWN_TOLERANCE} m above the seabed in the last configuration (nodes \
+             every {} m).",
+            outcome
+                .cases
+                .first()
+                .map_or("?".into(), |c| f(c.case.riser.element_length(), 1))
+        )),
+        table(
+            &[
+                "Case",
+                "Initial laid length (m)",
+                "Touchdown at the end (m)",
+                "Steps",
+                "Rejected",
+                "Force evaluations",
+                "Time step (s)",
+                "Simulated (s)",
+                "Wall time (s)",
+                "Status",
+            ],
+            solver,
+        ),
+        Block::Heading(3, "Warnings and errors".into()),
+    ];
+    blocks.push(if problems.is_empty() {
+        Block::Para("None.".into())
+    } else {
+        Block::List(problems)
+    });
+    blocks
+}
+
+/// Looks cases up by name.
+struct Lookup<'a> {
+    outcome: &'a StudyOutcome,
+    numbers: &'a [CaseNumbers],
+}
+
+impl<'a> Lookup<'a> {
+    fn get(&self, name: &str) -> Option<(&'a CaseOutcome, &'a CaseNumbers)> {
+        self.outcome
+            .cases
+            .iter()
+            .zip(self.numbers)
+            .find(|(c, _)| c.name == name)
+    }
+
+    /// The cases `prefix1..=prefixN` that are present.
+    fn series(&self, prefix: &str, n: usize) -> Vec<(&'a CaseOutcome, &'a CaseNumbers)> {
+        (1..=n)
+            .filter_map(|i| self.get(&format!("{prefix}{i}")))
+            .collect()
+    }
+}
+
+/// The name of the case with the largest `key` among `cases`.
+fn largest_of<'a>(
+    cases: &[(&'a CaseOutcome, &'a CaseNumbers)],
+    key: impl Fn(&CaseNumbers) -> Option<f64>,
+) -> Option<&'a str> {
+    cases
+        .iter()
+        .filter_map(|(c, n)| key(n).map(|v| (c.name.as_str(), v)))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(name, _)| name)
+}
+
+fn listing(
+    cases: &[(&CaseOutcome, &CaseNumbers)],
+    key: impl Fn(&CaseNumbers) -> Option<f64>,
+    decimals: i32,
+) -> String {
+    cases
+        .iter()
+        .map(|(c, n)| format!("{} {}", c.name, opt(key(n), decimals)))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The cases that carry contents.
+fn with_contents<'a>(
+    cases: &[(&'a CaseOutcome, &'a CaseNumbers)],
+) -> Vec<(&'a CaseOutcome, &'a CaseNumbers)> {
+    let full = |c: &CaseOutcome| c.case.contents != Contents::None;
+    cases.iter().copied().filter(|(c, _)| full(c)).collect()
+}
+
+struct Finding {
+    title: &'static str,
+    verdict: &'static str,
+    why: String,
+    details: Vec<Block>,
+}
+
+fn line<'a>(n: &'a CaseNumbers, what: &str) -> Option<&'a Line> {
+    n.lines.iter().find(|l| l.what == what)
+}
+
+fn line_cell(l: Option<&Line>) -> String {
+    l.map_or("—".into(), |l| {
+        format!(
+            "{} kN (×{}{})",
+            f(l.amplitude, 2),
+            f(l.prominence, 0),
+            if l.in_peaks { ", in the top 3" } else { "" }
+        )
+    })
+}
+
+fn finding_lines(all: &[(&CaseOutcome, &CaseNumbers)], look: &Lookup<'_>) -> Finding {
+    let present = |l: Option<&Line>| l.is_some_and(|l| l.prominence >= LINE_PROMINENCE);
+    let waved: Vec<_> = all
+        .iter()
+        .filter(|(_, n)| line(n, "wave").is_some())
+        .collect();
+    let wave_held = waved
+        .iter()
+        .filter(|(_, n)| {
+            line(n, "wave").is_some_and(|l| l.in_peaks && l.prominence >= LINE_PROMINENCE)
+        })
+        .count();
+    let slugged: Vec<_> = all
+        .iter()
+        .filter(|(_, n)| line(n, "slug").is_some())
+        .collect();
+    let slug_held = slugged
+        .iter()
+        .filter(|(_, n)| present(line(n, "slug")))
+        .count();
+    let harmonic_first: Vec<&str> = all
+        .iter()
+        .filter(|(_, n)| {
+            n.peaks.first().is_some_and(|p| {
+                line(n, "2× wave").is_some_and(|l| (p.frequency - l.frequency).abs() < 0.01)
+            })
+        })
+        .map(|(c, _)| c.name.as_str())
+        .collect();
+    let t2 = look
+        .get("T2")
+        .and_then(|(_, n)| Some(line(n, "slug")?.amplitude / line(n, "wave")?.amplitude));
+    let rows = all
+        .iter()
+        .map(|(c, n)| {
+            let slug = line(n, "slug");
+            let ratio = slug
+                .zip(line(n, "wave"))
+                .map(|(s, w)| s.amplitude / w.amplitude);
+            vec![
+                c.name.clone(),
+                line_cell(line(n, "wave")),
+                line_cell(line(n, "2× wave")),
+                slug.map_or("—".into(), |l| f(l.frequency, 3)),
+                line_cell(slug),
+                opt(ratio, 3),
+            ]
+        })
+        .collect();
+    Finding {
+        title:
+            "Spectral lines at the wave frequency (every test) and at the slug frequency (T1-T4)",
+        verdict: verdict(wave_held + slug_held, waved.len() + slugged.len()),
+        why: format!(
+            "the 0.1 Hz line is among the {PEAKS} largest top-tension peaks (and ≥ \
+             ×{LINE_PROMINENCE} its neighbourhood) in {wave_held} of {} cases; a slug line (≥ \
+             ×{LINE_PROMINENCE}) shows in {slug_held} of {} constant-wavelength cases; T2's slug \
+             line is {} of its wave line (paper: of the order of a tenth); the 0.2 Hz harmonic is \
+             the largest peak in: {}.",
+            waved.len(),
+            slugged.len(),
+            opt(t2, 3),
+            if harmonic_first.is_empty() {
+                "none".into()
+            } else {
+                harmonic_first.join(", ")
+            }
+        ),
+        details: vec![table(
+            &[
+                "Case",
+                "Wave line 0.1 Hz",
+                "Harmonic 0.2 Hz",
+                "Slug frequency (Hz)",
+                "Slug line",
+                "Slug / wave amplitude",
+            ],
+            rows,
+        )],
+    }
+}
+
+fn finding_means(look: &Lookup<'_>) -> Finding {
+    let group = |prefix: &str| {
+        let six = look.series(prefix, 6);
+        let means: Vec<f64> = six
+            .iter()
+            .filter_map(|(_, n)| n.top.map(|s| s.mean))
+            .collect();
+        let avg = means.iter().sum::<f64>() / means.len() as f64;
+        let lo = means.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = means.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let seven = look
+            .get(&format!("{prefix}7"))
+            .and_then(|(_, n)| n.top)
+            .map(|s| s.mean / avg);
+        (six, (hi - lo) / avg, avg, seven)
+    };
+    let (six, spread, avg, ratio) = group("T");
+    let (six_b, spread_b, avg_b, ratio_b) = group("TB");
+    let held =
+        usize::from(spread <= SAME_MEAN) + usize::from(ratio.is_some_and(|r| r <= MUCH_LOWER));
+    let of = if six.len() == 6 && ratio.is_some() {
+        2
+    } else {
+        0
+    };
+    let mut details = vec![Block::Para(format!(
+        "Mean top effective tension (kN): {}; T7 {}.",
+        listing(&six, |n| n.top.map(|s| s.mean), 1),
+        opt(look.get("T7").and_then(|(_, n)| n.top).map(|s| s.mean), 1)
+    ))];
+    if !six_b.is_empty() {
+        details.push(Block::Para(format!(
+            "On the seabed, mean top effective tension (kN): {}; spread {} % around {} kN; \
+             TB7 / their mean {}.",
+            listing(&six_b, |n| n.top.map(|s| s.mean), 1),
+            f(100.0 * spread_b, 2),
+            f(avg_b, 1),
+            opt(ratio_b, 3)
+        )));
+    }
+    Finding {
+        title: "Mean top effective tension practically the same for T1-T6, much lower for T7",
+        verdict: verdict(held, of),
+        why: format!(
+            "the means of T1-T6 spread by {} % (max − min over their mean {} kN; criterion \
+             ≤ {} %); T7's mean is {} of theirs (criterion ≤ {}).",
+            f(100.0 * spread, 2),
+            f(avg, 1),
+            100.0 * SAME_MEAN,
+            opt(ratio, 3),
+            MUCH_LOWER
+        ),
+        details,
+    }
+}
+
+fn finding_irregular(look: &Lookup<'_>) -> Finding {
+    let ti = look.series("T", 7);
+    let most_broadband = largest_of(&ti, |n| n.broadband);
+    let most_residual = largest_of(&ti, |n| n.wave_residual);
+    let widest = largest_of(&ti, |n| n.tension_range.map(|v| v.0));
+    let has5 = look.get("T5").is_some();
+    let held = usize::from(most_broadband == Some("T5")) + usize::from(widest == Some("T5"));
+    let rows = ti
+        .iter()
+        .map(|(c, n)| {
+            vec![
+                c.name.clone(),
+                opt(n.broadband, 3),
+                opt(n.wave_residual, 2),
+                at(n.tension_range, 1),
+            ]
+        })
+        .collect();
+    Finding {
+        title: "T5 (slug model 2): the most irregular tension history and the largest tension \
+                range along the riser (Ti)",
+        verdict: verdict(held, if has5 { 2 } else { 0 }),
+        why: format!(
+            "irregularity measured by the broadband fraction of the top tension (the share of its \
+             variance outside spectral lines: periodic slugs and waves make lines, a slug \
+             frequency varying along the riser spreads its energy): largest for {} (T5 {}); the \
+             largest tension range along the riser is {}'s (T5 {} kN, largest {} kN). For \
+             reference, the RMS after removing the wave-period phase average (which keeps the \
+             slug lines) is largest for {}.",
+            most_broadband.unwrap_or("—"),
+            opt(look.get("T5").and_then(|(_, n)| n.broadband), 3),
+            widest.unwrap_or("—"),
+            opt(
+                look.get("T5")
+                    .and_then(|(_, n)| n.tension_range.map(|v| v.0)),
+                1
+            ),
+            opt(
+                ti.iter()
+                    .filter_map(|(_, n)| n.tension_range.map(|v| v.0))
+                    .reduce(f64::max),
+                1
+            ),
+            most_residual.unwrap_or("—"),
+        ),
+        details: vec![table(
+            &[
+                "Case",
+                "Broadband fraction",
+                "Wave residual RMS (kN)",
+                "Largest tension range (kN)",
+            ],
+            rows,
+        )],
+    }
+}
+
+fn finding_moment(look: &Lookup<'_>) -> Finding {
+    let ti = look.series("T", 7);
+    let widest = largest_of(&ti, |n| n.moment_range.map(|v| v.0));
+    let has3 = look.get("T3").is_some();
+    Finding {
+        title: "T3 has the largest bending-moment range (the authors suspect a natural \
+                frequency near 0.77 Hz)",
+        verdict: verdict(usize::from(widest == Some("T3")), usize::from(has3)),
+        why: format!(
+            "the largest moment range along the riser is {}'s (among the cases with contents: \
+             {}'s); per case (kN m): {}. Natural frequencies: not computed yet (issue 6).",
+            widest.unwrap_or("—"),
+            largest_of(&with_contents(&ti), |n| n.moment_range.map(|v| v.0)).unwrap_or("—"),
+            listing(&ti, |n| n.moment_range.map(|v| v.0), MOMENT)
+        ),
+        details: Vec::new(),
+    }
+}
+
+fn finding_seabed(look: &Lookup<'_>) -> Finding {
+    let pairs: Vec<_> = (1..=7)
+        .filter_map(|i| Some((i, look.get(&format!("T{i}"))?, look.get(&format!("TB{i}"))?)))
+        .collect();
+    let mean = |s: Option<Summary>| s.map_or(f64::NAN, |s| s.mean);
+    let range = |v: Option<(f64, f64)>| v.map_or(f64::NAN, |v| v.0);
+    let count = |p: &dyn Fn(&CaseNumbers, &CaseNumbers) -> bool| {
+        pairs.iter().filter(|(_, (_, a), (_, b))| p(a, b)).count()
+    };
+    let lower = count(&|a, b| mean(b.top) < mean(a.top) && mean(b.bottom) < mean(a.bottom));
+    let smaller = count(&|a, b| range(b.tension_range) < range(a.tension_range));
+    let smaller_suspended =
+        count(&|a, b| range(b.tension_range_suspended) < range(a.tension_range_suspended));
+    let larger = count(&|a, b| range(b.moment_range) > range(a.moment_range));
+    let tb = look.series("TB", 7);
+    let jumps = tb
+        .iter()
+        .filter(|(_, n)| n.moment_gradient.is_some_and(|(near, far)| near > far))
+        .count();
+    let tb3 = usize::from(largest_of(&tb, |n| n.tension_range.map(|v| v.0)) == Some("TB3"))
+        + usize::from(largest_of(&tb, |n| n.moment_range.map(|v| v.0)) == Some("TB3"));
+    let n = pairs.len();
+    let claims = [
+        lower == n,
+        jumps == tb.len(),
+        smaller == n,
+        larger == n,
+        tb3 == 2,
+    ];
+    let held = claims.iter().filter(|&&c| c).count();
+    let rows = pairs
+        .iter()
+        .map(|(i, (_, a), (_, b))| {
+            let pair_d =
+                |x: f64, y: f64, d| format!("{} → {} ({})", f(x, d), f(y, d), percent(y, x));
+            let pair = |x, y| pair_d(x, y, 1);
+            let pair_m = |x, y| pair_d(x, y, MOMENT);
+            vec![
+                format!("T{i} → TB{i}"),
+                pair(mean(a.top), mean(b.top)),
+                pair(mean(a.bottom), mean(b.bottom)),
+                pair(range(a.tension_range), range(b.tension_range)),
+                pair(range(a.tension_range), range(b.tension_range_suspended)),
+                pair_m(range(a.moment_range), range(b.moment_range)),
+                b.moment_gradient.map_or("—".into(), |(near, far)| {
+                    format!("{} / {}", f(near, MOMENT), f(far, MOMENT))
+                }),
+            ]
+        })
+        .collect();
+    Finding {
+        title: "With the seabed: lower end tensions, a moment jump at the touchdown, smaller \
+                tension and larger moment ranges, TB3 the largest ranges",
+        verdict: verdict(held, if n == 7 { claims.len() } else { 0 }),
+        why: format!(
+            "mean top and bottom tension lower with the seabed in {lower} of {n} pairs; the mean \
+             moment's largest |dM/ds| is within {TOUCHDOWN_REGION} m of the touchdown (rather \
+             than elsewhere) in {jumps} of {} TB cases; largest tension range smaller in \
+             {smaller} of {n} pairs (over the suspended part only, beyond the touchdown: in \
+             {smaller_suspended} of {n}); largest moment range larger in {larger} of {n} pairs; \
+             TB3 has the largest tension range: {}, the largest moment range: {} (largest: {} and \
+             {}; among the cases with contents: {} and {}).",
+            tb.len(),
+            yes(largest_of(&tb, |n| n.tension_range.map(|v| v.0)) == Some("TB3")),
+            yes(largest_of(&tb, |n| n.moment_range.map(|v| v.0)) == Some("TB3")),
+            largest_of(&tb, |n| n.tension_range.map(|v| v.0)).unwrap_or("—"),
+            largest_of(&tb, |n| n.moment_range.map(|v| v.0)).unwrap_or("—"),
+            largest_of(&with_contents(&tb), |n| n.tension_range.map(|v| v.0)).unwrap_or("—"),
+            largest_of(&with_contents(&tb), |n| n.moment_range.map(|v| v.0)).unwrap_or("—"),
+        ),
+        details: vec![table(
+            &[
+                "Pair",
+                "Mean top (kN)",
+                "Mean bottom (kN)",
+                "Largest tension range (kN)",
+                "Same, TBi beyond the touchdown (kN)",
+                "Largest moment range (kN m)",
+                "TBi max |dM/ds| near touchdown / elsewhere (kN)",
+            ],
+            rows,
+        )],
+    }
+}
+
+fn finding_speed(outcome: &StudyOutcome) -> Finding {
+    let sum: f64 = outcome.cases.iter().map(|c| c.wall_time).sum();
+    let per = outcome
+        .cases
+        .iter()
+        .map(|c| format!("{} {} s", c.name, f(c.wall_time, 2)))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let simulated: f64 = outcome.cases.iter().map(|c| c.report.end_time).sum();
+    Finding {
+        title: "The authors' MATLAB code (ode113) was slow",
+        verdict: "not reproduced",
+        why: format!(
+            "riserdyn is not slow: {} cases, {} s simulated in all, took {} s of wall \
+             time on {} threads ({} s summed over the cases, {}× faster than real time per case \
+             on average); the paper gives no timings to compare. Wall time per case: {per}.",
+            outcome.cases.len(),
+            f(simulated, 0),
+            f(outcome.wall_time, 2),
+            outcome.jobs,
+            f(sum, 2),
+            f(simulated / sum, 0)
+        ),
+        details: Vec::new(),
+    }
+}
+
+fn findings(outcome: &StudyOutcome, numbers: &[CaseNumbers]) -> Vec<Finding> {
+    let look = Lookup { outcome, numbers };
+    let all: Vec<_> = outcome.cases.iter().zip(numbers).collect();
+    vec![
+        finding_lines(&all, &look),
+        finding_means(&look),
+        finding_irregular(&look),
+        finding_moment(&look),
+        finding_seabed(&look),
+        finding_speed(outcome),
+    ]
+}
+
+// ---- Departures from the paper (study paper-corrected) ---------------------------------
+
+/// The summary.json of a `paper` study in a results directory next to `out` (preferring
+/// `study-paper`, else the most recent).
+fn reference_summary(out: &Path) -> Option<(PathBuf, Value)> {
+    let parent = out
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let me = out.canonicalize().ok();
+    let mut found: Vec<(bool, std::time::SystemTime, PathBuf, Value)> = std::fs::read_dir(parent)
+        .ok()?
+        .flatten()
+        .filter(|e| e.path().canonicalize().ok() != me)
+        .filter_map(|e| {
+            let path = e.path().join("study").join("summary.json");
+            let value: Value = serde_json::from_str(&std::fs::read_to_string(&path).ok()?).ok()?;
+            let modified = std::fs::metadata(&path).and_then(|m| m.modified()).ok()?;
+            (value["study"] == "paper")
+                .then(|| (e.file_name() == "study-paper", modified, path, value))
+        })
+        .collect();
+    found.sort_by_key(|a| (a.0, a.1));
+    found.pop().map(|(_, _, p, v)| (p, v))
+}
+
+/// What to compare for each figure: (label, JSON pointer into a case of summary.json).
+fn departure_keys(file: &str) -> &'static [(&'static str, &'static str)] {
+    let key = file.split('-').next().unwrap_or("");
+    match key {
+        "fig09" => &[
+            (
+                "largest node displacement, start to end (m)",
+                "/max_displacement_m",
+            ),
+            ("touchdown at the end (m)", "/touchdown_m"),
+        ],
+        "fig10" | "fig16" => &[
+            ("mean top tension (kN)", "/top_tension_kn/mean"),
+            ("top tension range (kN)", "/top_tension_kn/range"),
+        ],
+        "fig11" | "fig17" => &[
+            ("mean bottom tension (kN)", "/bottom_tension_kn/mean"),
+            ("bottom tension range (kN)", "/bottom_tension_kn/range"),
+        ],
+        "fig12" => &[
+            ("broadband fraction", "/broadband_fraction"),
+            ("wave residual RMS (kN)", "/wave_residual_rms_kn"),
+        ],
+        "fig13" => &[
+            ("largest peak (Hz)", "/top_peaks/0/frequency_hz"),
+            ("wave line (kN)", "/wave_line_kn"),
+            ("slug line (kN)", "/slug_line_kn"),
+        ],
+        "fig14" | "fig18" => &[
+            ("largest mean tension (kN)", "/mean_tension_max_kn"),
+            ("largest |mean moment| (kN m)", "/mean_moment_abs_max_knm"),
+        ],
+        "fig15" | "fig19" => &[
+            ("largest tension range (kN)", "/tension_range_max_kn"),
+            ("largest moment range (kN m)", "/moment_range_max_knm"),
+        ],
+        _ => &[],
+    }
+}
+
+fn departure_note(
+    fig: &Figure,
+    here: &Value,
+    reference: &Option<(PathBuf, Value)>,
+    out: &Path,
+) -> String {
+    let Some((path, there)) = reference else {
+        return format!(
+            "Departures from the paper (ν = 0.5, contents in the inertia): no results of the \
+             study `paper` next to this directory; run `riserdyn study paper --out {}` and then \
+             this study again to compare.",
+            out.parent()
+                .filter(|p| !p.as_os_str().is_empty())
+                .unwrap_or(Path::new("."))
+                .join("study-paper")
+                .display()
+        );
+    };
+    let case = |v: &Value, name: &str| {
+        v["cases"]
+            .as_array()
+            .and_then(|a| a.iter().find(|c| c["name"] == name))
+            .cloned()
+    };
+    let parts: Vec<String> = departure_keys(&fig.file)
+        .iter()
+        .filter_map(|(label, pointer)| {
+            let pairs: Vec<(&String, Option<f64>, Option<f64>)> = fig
+                .cases
+                .iter()
+                .map(|name| {
+                    let get = |v: &Value| {
+                        case(v, name).and_then(|c| c.pointer(pointer).and_then(Value::as_f64))
+                    };
+                    (name, get(here), get(there))
+                })
+                .filter(|(_, a, b)| a.is_some() || b.is_some())
+                .collect();
+            let changes: Vec<f64> = pairs
+                .iter()
+                .filter_map(|(_, a, b)| Some(100.0 * (a.as_ref()? / b.as_ref()? - 1.0)))
+                .filter(|c| c.is_finite())
+                .collect();
+            let lo = changes.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = changes.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let values = pairs
+                .iter()
+                .map(|(name, a, b)| format!("{name} {} vs {}", opt(*a, -4), opt(*b, -4)))
+                .collect::<Vec<_>>()
+                .join(", ");
+            let change = if changes.is_empty() {
+                String::new()
+            } else if f(lo, 1) == f(hi, 1) {
+                format!(" (change {lo:+.1} %)")
+            } else {
+                format!(" (change {lo:+.1} % to {hi:+.1} %)")
+            };
+            (!pairs.is_empty()).then(|| format!("{label}{change}: {values}"))
+        })
+        .collect();
+    format!(
+        "Departures from the paper (ν = 0.5, contents in the inertia), this study vs `paper` \
+         ({}): {}.",
+        path.display(),
+        parts.join("; ")
+    )
+}
+
+// ---- The report ------------------------------------------------------------------------
+
+/// Writes the study's figures (`dir/figures/`), `report.md`, `report.html` and
+/// `summary.json` into `dir`.
+pub fn write(dir: &Path, study: &Study, outcome: &StudyOutcome) -> io::Result<()> {
+    let start = Instant::now();
+    let fig_dir = dir.join("figures");
+    std::fs::create_dir_all(&fig_dir)?;
+    let out = dir.parent().unwrap_or(Path::new("."));
+    let numbers: Vec<CaseNumbers> = outcome
+        .cases
+        .par_iter()
+        .map(|c| analyse(c, outcome.start_up))
+        .collect();
+    let figs = figures::study_figures(outcome, &numbers);
+    figs.par_iter()
+        .map(|fig| figures::render(fig, &fig_dir))
+        .collect::<io::Result<Vec<()>>>()?;
+    let found = findings(outcome, &numbers);
+    let version = env!("CARGO_PKG_VERSION");
+    let cases: Vec<Value> = outcome
+        .cases
+        .iter()
+        .zip(&numbers)
+        .map(|(c, n)| case_json(c, n))
+        .collect();
+    let verdicts: Vec<Value> = found
+        .iter()
+        .enumerate()
+        .map(
+            |(i, x)| json!({"item": i + 1, "finding": x.title, "verdict": x.verdict, "why": x.why}),
+        )
+        .collect();
+    let mut summary = json!({
+        "program": "riserdyn",
+        "version": version,
+        "study": outcome.name,
+        "title": outcome.title,
+        "jobs": outcome.jobs,
+        "wall_time_s": outcome.wall_time,
+        "start_up_s": outcome.start_up,
+        "cases": cases,
+        "findings": verdicts,
+    });
+    let corrected = outcome.name == "paper-corrected";
+    let reference = if corrected {
+        reference_summary(out)
+    } else {
+        None
+    };
+
+    let mut blocks = vec![
+        Block::Heading(1, outcome.title.clone()),
+        Block::Heading(2, "How it was run".into()),
+        Block::List(vec![
+            format!(
+                "Study `{}`, {} cases: `riserdyn study {} --out {} --jobs {}`.",
+                outcome.name,
+                outcome.cases.len(),
+                outcome.name,
+                out.display(),
+                outcome.jobs
+            ),
+            format!(
+                "riserdyn {version}; {} threads; total wall time {} s.",
+                outcome.jobs,
+                f(outcome.wall_time, 2)
+            ),
+            format!(
+                "Start-up excluded from statistics and spectra: {} s.",
+                outcome.start_up
+            ),
+            "Per-case results (time series, fields, summary) in the sibling directories \
+             named after the cases; the numbers of this report in `summary.json`."
+                .into(),
+        ]),
+    ];
+    blocks.extend(cases_section(study, outcome));
+    blocks.extend(results_section(outcome, &numbers));
+    blocks.push(Block::Heading(2, "Findings of the paper".into()));
+    blocks.push(Block::Para(
+        "Each finding of the paper (MODEL-NOTES section 5), checked against the numbers above."
+            .into(),
+    ));
+    for (i, x) in found.into_iter().enumerate() {
+        blocks.push(Block::Heading(3, format!("{}. {}", i + 1, x.title)));
+        blocks.push(Block::Para(format!("**{}**: {}", x.verdict, x.why)));
+        blocks.extend(x.details);
+    }
+    blocks.push(Block::Heading(2, "Figures".into()));
+    for fig in &figs {
+        blocks.push(Block::Heading(3, format!("{}: {}", fig.paper, fig.title)));
+        blocks.push(Block::Figure(fig.file.clone(), fig.caption.clone()));
+        if corrected {
+            blocks.push(Block::Para(departure_note(fig, &summary, &reference, out)));
+        }
+    }
+    blocks.push(Block::Heading(2, "Study file".into()));
+    blocks.push(Block::Pre(study.text.trim_end().to_string()));
+    std::fs::write(dir.join("report.md"), markdown(&blocks))?;
+    let page = html(&outcome.title, &blocks, &fig_dir)?;
+    std::fs::write(dir.join("report.html"), page)?;
+    summary["figures"] = json!(figs.iter().map(|x| &x.file).collect::<Vec<_>>());
+    // Everything but this last file.
+    summary["report_time_s"] = json!(start.elapsed().as_secs_f64());
+    let text = serde_json::to_string_pretty(&summary)? + "\n";
+    std::fs::write(dir.join("summary.json"), text)
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use crate::study::forcing_frequencies;
+    use riserdyn::post::collect::Collector;
+    use riserdyn::RunReport;
+    use riserdyn_io::study::load_study_str;
+    use std::f64::consts::PI;
+
+    /// A deterministic pseudo-random sequence, uniform in [-1, 1).
+    fn noise(n: usize, seed: u64) -> Vec<f64> {
+        let mut s = seed;
+        (0..n)
+            .map(|_| {
+                s = s
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+            })
+            .collect()
+    }
+
+    fn sine(n: usize, dt: f64, a: f64, f: f64) -> Vec<f64> {
+        (0..n)
+            .map(|k| a * (2.0 * PI * f * k as f64 * dt).sin())
+            .collect()
+    }
+
+    fn add(a: &[f64], b: &[f64]) -> Vec<f64> {
+        a.iter().zip(b).map(|(x, y)| x + y).collect()
+    }
+
+    #[test]
+    fn a_line_off_the_grid_is_found_with_its_prominence() {
+        // 300 s at 0.1 s: 1.171875 Hz falls between bins (df = 1/300 Hz).
+        let (n, dt) = (3000, 0.1);
+        let x = add(
+            &add(&sine(n, dt, 3.0, 0.1), &sine(n, dt, 0.3, 1.171875)),
+            &noise(n, 1),
+        );
+        let s = amplitude_spectrum(&x, dt);
+        let (a, p) = line_at(&s, 0.1).unwrap();
+        assert!((a - 3.0).abs() < 0.05 && p > 100.0, "{a} {p}");
+        let (a, p) = line_at(&s, 1.171875).unwrap();
+        assert!(a > 0.3 * 0.6 && a < 0.33 && p > LINE_PROMINENCE, "{a} {p}");
+        let (_, p) = line_at(&s, 0.7).unwrap();
+        assert!(p < 3.0, "no line at 0.7 Hz: {p}");
+        assert!(line_at(&s, 6.0).is_none(), "beyond Nyquist");
+    }
+
+    #[test]
+    fn broadband_fraction_of_lines_noise_and_both() {
+        let (n, dt) = (3000, 0.1);
+        let lines = add(&sine(n, dt, 3.0, 0.1), &sine(n, dt, 0.5, 0.77));
+        let white = noise(n, 7); // variance 1/3
+        let frac = |x: &[f64]| broadband_fraction(&welch_psd(x, dt, 1000)).unwrap();
+        assert!(frac(&lines) < 0.01, "{}", frac(&lines));
+        assert!(frac(&white) > 0.97, "{}", frac(&white));
+        // Variances 4.5 + 0.125 of lines and 1/3 of noise: 0.067 broadband.
+        let both = frac(&add(&lines, &white));
+        let expected = (1.0 / 3.0) / (4.625 + 1.0 / 3.0);
+        assert!((both - expected).abs() < 0.02, "{both} vs {expected}");
+    }
+
+    #[test]
+    fn periodic_residual_keeps_what_is_not_wave_periodic() {
+        let (n, dt) = (3000, 0.1);
+        // A 10-s periodic signal of any shape (100 samples) plus 0.5 sin at 1.17 Hz.
+        let periodic: Vec<f64> = (0..n).map(|k| ((k % 100) as f64 / 10.0).powi(2)).collect();
+        assert!(periodic_residual_rms(&periodic, 100) < 1e-9);
+        let r = periodic_residual_rms(&add(&periodic, &sine(n, dt, 0.5, 1.17)), 100);
+        assert!((r - 0.5 / 2f64.sqrt()).abs() < 0.02, "{r}");
+    }
+
+    #[test]
+    fn touchdown_and_moment_jump() {
+        let arc: Vec<f64> = (0..31).map(|k| 10.0 * k as f64).collect();
+        // On the seabed (555 m) up to s = 140 m, slightly sunk, then rising.
+        let pos: Vec<Vec2> = arc
+            .iter()
+            .map(|&s| Vec2::new(s, -555.02 + (s - 140.0).max(0.0) * 0.05))
+            .collect();
+        assert_eq!(touchdown(&pos, &arc, 555.0), Some(150.0));
+        assert_eq!(touchdown(&pos, &arc, 600.0), None, "riser above the seabed");
+        // Moment 0 on the bed, a jump of 1 over 140-150 m, then slowly down.
+        let m: Vec<f64> = arc
+            .iter()
+            .map(|&s| {
+                if s <= 140.0 {
+                    0.0
+                } else {
+                    1.0 - (s - 150.0) * 0.001
+                }
+            })
+            .collect();
+        let (near, far) = moment_gradient(&arc, &m, 150.0).unwrap();
+        assert!((near - 0.1).abs() < 1e-12, "{near}");
+        assert!((far - 0.001).abs() < 1e-12, "{far}");
+    }
+
+    #[test]
+    fn numbers_with_decimals_or_significant_digits() {
+        assert_eq!(f(1301.04, 1), "1301.0");
+        assert_eq!(f(0.0381234, MOMENT), "0.0381");
+        assert_eq!(f(12.345, MOMENT), "12.3");
+        assert_eq!(f(0.0, MOMENT), "0");
+        assert_eq!(opt(None, 1), "—");
+        assert_eq!(verdict(2, 2), "reproduced");
+        assert_eq!(verdict(1, 2), "partly");
+        assert_eq!(verdict(0, 2), "not reproduced");
+        assert_eq!(
+            inline("**a** `b` <c>"),
+            "<strong>a</strong> <code>b</code> &lt;c&gt;"
+        );
+    }
+
+    const STUDY: &str = r#"
+name = "synthetic"
+title = "A synthetic study"
+start_up = 10.0
+snapshots = [0.0, 60.0]
+[[case]]
+name = "T1"
+description = "slug flow"
+set = ["contents.slug_wavelength=2.44"]
+[[case]]
+name = "T5"
+description = "slug model 2"
+set = ["contents.slug_model=inclination"]
+[[case]]
+name = "T7"
+description = "no contents"
+set = ["contents.model=none"]
+[[case]]
+name = "TB1"
+description = "slug flow on the seabed"
+set = ["contents.slug_wavelength=2.44", "seabed.depth=555"]
+"#;
+
+    /// A hand-made outcome of `STUDY`: 60 s of synthetic end tensions at 0.1 s, fields
+    /// and configurations, no simulation.
+    pub(crate) fn synthetic() -> (Study, StudyOutcome) {
+        let study = load_study_str(STUDY, "synthetic.toml", None).unwrap();
+        let cases = study
+            .cases
+            .iter()
+            .enumerate()
+            .map(|(i, c)| {
+                let case = c.loaded.case.clone();
+                let ne = case.riser.elements;
+                let arc: Vec<f64> = (0..=ne)
+                    .map(|k| k as f64 * case.riser.element_length())
+                    .collect();
+                let mut col = Collector::new(ne, study.start_up, study.snapshots.clone());
+                let level = 1e6 * (1.0 - 0.1 * i as f64);
+                for k in 0..=600 {
+                    let t = k as f64 * 0.1;
+                    let w = (2.0 * PI * 0.1 * t).sin();
+                    let s = (2.0 * PI * 2.46 * t).sin() + 0.3 * noise(1, k as u64)[0];
+                    col.time.push(t);
+                    col.top_tension.push(level + 3e3 * w + 3e2 * s);
+                    col.bottom_tension.push(0.6 * level + 2e3 * w + 2e2 * s);
+                    if t >= study.start_up {
+                        let tension: Vec<f64> = (0..ne)
+                            .map(|e| level * (0.6 + 0.4 * e as f64 / ne as f64) + 1e3 * w)
+                            .collect();
+                        let moment: Vec<f64> = (0..=ne)
+                            .map(|j| 150.0 * (PI * j as f64 / ne as f64).sin() * (1.0 + 0.1 * s))
+                            .collect();
+                        col.tension.add(&tension);
+                        col.moment.add(&moment);
+                    }
+                }
+                for t in [0.0, 60.0] {
+                    let pos = arc
+                        .iter()
+                        .map(|s| {
+                            Vec2::new(
+                                s * 0.85,
+                                -555.02 + (s - 300.0 - t).max(0.0).powi(2) / 2200.0,
+                            )
+                        })
+                        .collect();
+                    col.snapshots.push((t, pos));
+                }
+                CaseOutcome {
+                    name: c.name.clone(),
+                    description: c.description.clone(),
+                    forcing: forcing_frequencies(&case),
+                    case,
+                    collected: col,
+                    report: RunReport {
+                        outputs: 601,
+                        end_time: 60.0,
+                        time_step: Some(0.0125),
+                        ..Default::default()
+                    },
+                    error: (i == 2).then(|| "a synthetic failure".to_string()),
+                    warnings: vec!["a synthetic warning".into()],
+                    wall_time: 0.5,
+                    arc_length_node: arc,
+                    laid_length: if c.name == "TB1" { 300.0 } else { 0.0 },
+                }
+            })
+            .collect();
+        let outcome = StudyOutcome {
+            name: study.name.clone(),
+            title: study.title.clone(),
+            start_up: study.start_up,
+            cases,
+            wall_time: 1.5,
+            jobs: 2,
+        };
+        (study, outcome)
+    }
+
+    #[test]
+    fn the_report_has_every_section_case_and_figure() {
+        let (study, outcome) = synthetic();
+        let out = tempfile::tempdir().unwrap();
+        let dir = out.path().join("study");
+        write(&dir, &study, &outcome).unwrap();
+        let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+        let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
+        for section in [
+            "# A synthetic study",
+            "## How it was run",
+            "## Cases (the paper's Table 2)",
+            "## Results per case",
+            "## Findings of the paper",
+            "## Figures",
+            "## Study file",
+        ] {
+            assert!(md.contains(section), "{section}");
+        }
+        for item in 1..=6 {
+            assert!(md.contains(&format!("### {item}. ")), "finding {item}");
+        }
+        for name in ["T1", "T5", "T7", "TB1"] {
+            assert!(md.contains(&format!("| {name} |")), "{name}");
+        }
+        assert!(md.contains("a synthetic failure") && md.contains("a synthetic warning"));
+        assert!(
+            md.contains("0.1 Hz") && md.contains("2.459"),
+            "forcing frequencies"
+        );
+        let summary: Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap())
+                .unwrap();
+        assert_eq!(summary["cases"].as_array().unwrap().len(), 4);
+        let t1 = &summary["cases"][0];
+        assert!(
+            (t1["top_tension_kn"]["mean"].as_f64().unwrap() - 1000.0).abs() < 1.0,
+            "{t1}"
+        );
+        assert!(
+            (t1["wave_line_kn"].as_f64().unwrap() - 3.0).abs() < 0.1,
+            "{t1}"
+        );
+        assert!(summary["cases"][3]["touchdown_m"].is_number());
+        let figures = summary["figures"].as_array().unwrap();
+        assert!(figures.len() >= 10, "{figures:?}");
+        for file in figures {
+            let file = file.as_str().unwrap();
+            for ext in ["png", "svg"] {
+                let size = std::fs::metadata(dir.join("figures").join(format!("{file}.{ext}")))
+                    .unwrap()
+                    .len();
+                assert!(size > 10_000, "{file}.{ext}: {size} bytes");
+            }
+            assert!(md.contains(&format!("figures/{file}.png")), "{file}");
+        }
+        assert_eq!(
+            html.matches("data:image/png;base64,").count(),
+            figures.len()
+        );
+        assert!(html.contains("<table>") && html.contains("</html>"));
+    }
+
+    #[test]
+    fn the_corrected_study_compares_with_a_paper_run_next_to_it() {
+        let (study, mut outcome) = synthetic();
+        outcome.name = "paper-corrected".into();
+        let root = tempfile::tempdir().unwrap();
+        let dir = root.path().join("mine").join("study");
+        write(&dir, &study, &outcome).unwrap();
+        let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+        assert!(
+            md.contains("no results of the study `paper`"),
+            "no reference yet"
+        );
+        // A `paper` run next to it: its numbers are compared.
+        let mut summary: Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap())
+                .unwrap();
+        summary["study"] = json!("paper");
+        summary["cases"][0]["top_tension_kn"]["mean"] = json!(900.0);
+        let other = root.path().join("study-paper").join("study");
+        std::fs::create_dir_all(&other).unwrap();
+        std::fs::write(other.join("summary.json"), summary.to_string()).unwrap();
+        write(&dir, &study, &outcome).unwrap();
+        let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+        assert!(md.contains("this study vs `paper`"), "{md}");
+        assert!(md.contains("T1 1000 vs 900.0"), "{md}");
+    }
 }

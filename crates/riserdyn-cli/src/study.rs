@@ -20,7 +20,6 @@ use riserdyn_io::study::{Study, StudyCase};
 
 /// What one case of a study produced.
 #[derive(Debug)]
-#[allow(dead_code)] // TODO(report): every field is read by the report being written
 pub struct CaseOutcome {
     /// Short name (T1, TB3, ...).
     pub name: String,

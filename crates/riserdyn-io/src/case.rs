@@ -27,7 +27,7 @@ use std::sync::Arc;
 use miette::{LabeledSpan, NamedSource, SourceSpan};
 use riserdyn::model::{
     Case, Contents, Current, Ends, Flow, HarmonicMotion, Integrator, Riser, Sea, Seabed,
-    Simulation, SlugModel, WaveTheory, Waves,
+    Simulation, SlugModel, Start, WaveTheory, Waves,
 };
 use riserdyn::Vec2;
 use serde::{Deserialize, Serialize};
@@ -515,6 +515,7 @@ const KEYS: &[(&str, &str)] = &[
     ("simulation.max_step", "a number > 0 (s) (dormand-prince)"),
     ("simulation.time_step", "a number > 0 (s) (rk4)"),
     ("simulation.courant", "a number in (0, 1] (rk4)"),
+    ("simulation.start", "one of \"static\", \"catenary\""),
 ];
 
 /// The key without array indices: `current.profile[2][0]` → `current.profile`.
@@ -1205,6 +1206,15 @@ struct RawSimulation {
     time_step: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     courant: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    start: Option<RawStart>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+enum RawStart {
+    Static,
+    Catenary,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
@@ -1388,6 +1398,10 @@ impl RawCase {
                 max_step,
                 time_step,
                 courant,
+                start: Some(match case.simulation.start {
+                    Start::Static => RawStart::Static,
+                    Start::Catenary => RawStart::Catenary,
+                }),
             },
         }
     }
@@ -1650,6 +1664,10 @@ impl TryFrom<RawCase> for Case {
             duration: c.number("simulation.duration", s.duration),
             output_interval: c.number("simulation.output_interval", s.output_interval),
             integrator,
+            start: match s.start.unwrap_or(RawStart::Static) {
+                RawStart::Static => Start::Static,
+                RawStart::Catenary => Start::Catenary,
+            },
         };
 
         let case = Case {
@@ -1806,7 +1824,7 @@ output_interval = 0.1
                 period: 10.0,
                 phase: 0.0,
                 theory: WaveTheory::Deep,
-                ramp: 0.0,
+                ramp: 20.0,
             }),
             current: None,
             seabed: None,
@@ -1823,6 +1841,7 @@ output_interval = 0.1
                     time_step: None,
                     courant: 0.9,
                 },
+                start: Start::Static,
             },
         };
         let case = &loaded.case;

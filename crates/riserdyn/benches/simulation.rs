@@ -6,11 +6,15 @@
 //! * `default_case_400s_dormand_prince`: the same with the adaptive integrator at its
 //!   default tolerances.
 //! * `paper_t5`: the paper's T5 and TB5 (slug model 2, without and with the seabed).
+//! * `statics_default_case`, `modes_default_case`: static equilibrium and the lowest 20
+//!   modes of the default case (the paper's riser with the T2 contents).
 //! * `force_evaluation`: one evaluation of every load on the 80-element riser.
 
 use riserdyn::assembly::Workspace;
 use riserdyn::model::{Contents, Integrator, SlugModel};
 use riserdyn::output::{RecordError, Recorder, Sample};
+use riserdyn::modes::natural_modes;
+use riserdyn::statics::{solve_statics, StaticsOptions};
 use riserdyn::{Simulation, Vec2};
 
 #[path = "../tests/common/mod.rs"]
@@ -80,6 +84,26 @@ fn paper_t5(bencher: divan::Bencher, name: &str) {
         report.statistics, report.time_step
     );
     bencher.bench_local(|| sim.run(&mut Discard).unwrap());
+}
+
+/// Static equilibrium of the default case (the paper's T2 riser) from its catenary.
+#[divan::bench(sample_count = 20)]
+fn statics_default_case(bencher: divan::Bencher) {
+    let mut case = common::paper_case();
+    case.contents = common::slug(5.12);
+    let sim = Simulation::new(&case).unwrap();
+    let start = sim.initial_positions().to_vec();
+    bencher.bench_local(|| solve_statics(&case, &start, StaticsOptions::default()).unwrap());
+}
+
+/// The lowest 20 natural modes of the default case about its static state.
+#[divan::bench(sample_count = 20)]
+fn modes_default_case(bencher: divan::Bencher) {
+    let mut case = common::paper_case();
+    case.contents = common::slug(5.12);
+    let sim = Simulation::new(&case).unwrap();
+    let s = solve_statics(&case, sim.initial_positions(), StaticsOptions::default()).unwrap();
+    bencher.bench_local(|| natural_modes(&case, &s.positions, 20).unwrap());
 }
 
 #[divan::bench]

@@ -220,6 +220,25 @@ impl RiserSystem {
         external_pressure(self.water_density, self.gravity, y) * self.riser.outer_area()
     }
 
+    /// Largest decay rate (1/s) of the seabed's velocity-proportional forces on a node
+    /// at rest on the seabed: the regularised friction's slope μ R / C_x (R the node's
+    /// static normal reaction, its submerged weight with the mean contents) plus the
+    /// normal dashpot c_s D_e l, over the node's smallest mass. These are real negative
+    /// eigenvalues, which an explicit step must also resolve. Zero without a seabed.
+    pub fn seabed_damping_rate(&self) -> f64 {
+        let Some(b) = &self.seabed else { return 0.0 };
+        let w = self.effective_weight_per_length();
+        (1..self.elements())
+            .map(|i| {
+                let l = self.tributary[i];
+                let mass = self.node_mass[i] + self.contents_mass_min * l;
+                (b.friction_coefficient * w * l / b.friction_velocity
+                    + b.normal_damping * self.riser.outer_diameter * l)
+                    / mass
+            })
+            .fold(0.0, f64::max)
+    }
+
     /// Largest circular frequency of the undamped system, rad/s, bounded above by
     /// Gershgorin's theorem on M⁻¹K: per node the row sum of the axial springs
     /// (2 Σ EA/L0), of the bending stencil (16 EJ/l³) and of the seabed spring, over the
@@ -249,14 +268,23 @@ impl RiserSystem {
         let r = &self.riser;
         let n = self.elements();
         let (a_e, a_i) = (r.outer_area(), r.inner_area());
-        ws.force.iter_mut().for_each(|f| *f = Vec2::ZERO);
+        // Every per-element (N) and per-node (N + 1) slice cut to its exact length, so
+        // that the indexing below needs no bounds checks in the loops.
+        let (pos, vel) = (&pos[..=n], &vel[..=n]);
+        let (unstretched, damping) = (&self.unstretched[..n], &self.damping[..n]);
+        let (tributary, node_mass) = (&self.tributary[..=n], &self.node_mass[..=n]);
+        let bending_length = &self.bending_length[..=n];
+        ws.force[..=n].iter_mut().for_each(|f| *f = Vec2::ZERO);
 
         // Elements: tangent and length; then the contents on that geometry.
-        for j in 0..n {
-            let d = pos[j + 1] - pos[j];
-            let length = d.norm();
-            ws.tangent[j] = d * (1.0 / length);
-            ws.length[j] = length;
+        for ((tangent, length), p) in ws.tangent[..n]
+            .iter_mut()
+            .zip(&mut ws.length[..n])
+            .zip(pos.windows(2))
+        {
+            let d = p[1] - p[0];
+            *length = d.norm();
+            *tangent = d * (1.0 / *length);
         }
         match &self.flow {
             Some(flow) => flow.evaluate(t, pos, &ws.tangent, &ws.length, &mut ws.contents),
@@ -265,42 +293,44 @@ impl RiserSystem {
                 .iter_mut()
                 .for_each(|c| *c = ContentsState::default()),
         }
+        let (tangent, length) = (&ws.tangent[..n], &ws.length[..n]);
+        let contents = &ws.contents[..n];
+        let force = &mut ws.force[..=n];
         // Tension (eqs. 10-11) and axial damping (eq. 21).
         for j in 0..n {
-            let (tangent, length) = (ws.tangent[j], ws.length[j]);
             let y_mid = 0.5 * (pos[j].y + pos[j + 1].y);
-            let p = ws.contents[j].pressure_terms(self.external_pressure_force(y_mid), a_i);
+            let p = contents[j].pressure_terms(self.external_pressure_force(y_mid), a_i);
             let wall = wall_tension(
                 r.axial_stiffness,
-                strain(length, self.unstretched[j]),
+                strain(length[j], unstretched[j]),
                 r.poisson_ratio,
                 p,
             );
             let effective = effective_tension(wall, p);
-            let rate = (vel[j + 1] - vel[j]).dot(tangent);
-            let axial = tangent * (effective + damping_tension(self.damping[j], rate));
-            ws.force[j] += axial;
-            ws.force[j + 1] -= axial;
+            let rate = (vel[j + 1] - vel[j]).dot(tangent[j]);
+            let axial = tangent[j] * (effective + damping_tension(damping[j], rate));
+            force[j] += axial;
+            force[j + 1] -= axial;
             ws.tension_wall[j] = wall;
             ws.tension_effective[j] = effective;
         }
 
         // Bending (eqs. 14-19): moments at interior nodes, zero at the pins.
-        ws.moment[0] = 0.0;
-        ws.moment[n] = 0.0;
+        let moment = &mut ws.moment[..=n];
+        moment[0] = 0.0;
+        moment[n] = 0.0;
         if r.bending_stiffness > 0.0 {
             for m in 1..n {
-                let phi = turning_angle(ws.tangent[m - 1], ws.tangent[m]);
-                ws.moment[m] = bending_moment(r.bending_stiffness, phi, self.bending_length[m]);
+                let phi = turning_angle(tangent[m - 1], tangent[m]);
+                moment[m] = bending_moment(r.bending_stiffness, phi, bending_length[m]);
             }
             for j in 0..n {
-                let q = ws.tangent[j].perp()
-                    * shear_force(ws.moment[j], ws.moment[j + 1], ws.length[j]);
-                ws.force[j + 1] += q;
-                ws.force[j] -= q;
+                let q = tangent[j].perp() * shear_force(moment[j], moment[j + 1], length[j]);
+                force[j + 1] += q;
+                force[j] -= q;
             }
         } else {
-            ws.moment.iter_mut().for_each(|m| *m = 0.0);
+            moment.iter_mut().for_each(|m| *m = 0.0);
         }
 
         // Nodes: weight, Morison loads and added mass per adjacent half element, seabed.
@@ -312,57 +342,74 @@ impl RiserSystem {
         );
         let added_mass_per_length = rho * ca * a_e;
         let water = self.environment.at_time(t);
-        for i in 0..=n {
-            let mut f = Vec2::new(0.0, -self.weight_per_length * self.tributary[i]);
-            let m = self.node_mass[i];
-            let mut mass = Sym2 {
-                xx: m,
-                xy: 0.0,
-                yy: m,
-            };
-            let (u_w, a_w) = water.kinematics(pos[i]);
-            let relative = u_w - vel[i];
-            let first = i.saturating_sub(1);
-            let last = i.min(n - 1);
-            for j in first..=last {
-                let half = 0.5 * self.unstretched[j];
-                let tj = ws.tangent[j];
-                let drag = drag_per_length(rho, cd, d_e, normal_component(relative, tj));
-                let inertia = inertia_per_length(rho, ca, a_e, normal_component(a_w, tj));
-                f += (drag + inertia) * half;
-                // Added mass on the normal acceleration, B = I − t tᵀ (eq. 7).
-                let ma = added_mass_per_length * half;
-                mass.xx += ma * (1.0 - tj.x * tj.x);
-                mass.xy -= ma * tj.x * tj.y;
-                mass.yy += ma * (1.0 - tj.y * tj.y);
-                // Contents: half the element's weight, and its mass when it moves with the pipe.
-                f.y -= 0.5 * ws.contents[j].weight;
-                mass.xx += 0.5 * ws.contents[j].mass;
-                mass.yy += 0.5 * ws.contents[j].mass;
+        // The half element `j` of node `i`: drag and inertia on its normal relative
+        // velocity and water acceleration, added mass, half the contents.
+        let half_element = |j: usize, relative: Vec2, a_w: Vec2, f: &mut Vec2, mass: &mut Sym2| {
+            let half = 0.5 * unstretched[j];
+            let tj = tangent[j];
+            let drag = drag_per_length(rho, cd, d_e, normal_component(relative, tj));
+            let inertia = inertia_per_length(rho, ca, a_e, normal_component(a_w, tj));
+            *f += (drag + inertia) * half;
+            // Added mass on the normal acceleration, B = I − t tᵀ (eq. 7).
+            let ma = added_mass_per_length * half;
+            mass.xx += ma * (1.0 - tj.x * tj.x);
+            mass.xy -= ma * tj.x * tj.y;
+            mass.yy += ma * (1.0 - tj.y * tj.y);
+            // Contents: half the element's weight, and its mass when it moves with the pipe.
+            f.y -= 0.5 * contents[j].weight;
+            mass.xx += 0.5 * contents[j].mass;
+            mass.yy += 0.5 * contents[j].mass;
+        };
+        // A block of nodes at a time: first the water kinematics at each (a long chain
+        // of dependent operations per node, which overlap when run back to back rather
+        // than between the loads of node after node), then the loads.
+        const NODE_BLOCK: usize = 32;
+        let mut kinematics = [(Vec2::ZERO, Vec2::ZERO); NODE_BLOCK];
+        for lo in (0..=n).step_by(NODE_BLOCK) {
+            let nodes = lo..(lo + NODE_BLOCK).min(n + 1);
+            let kinematics = &mut kinematics[..nodes.len()];
+            for (k, p) in kinematics.iter_mut().zip(&pos[nodes.clone()]) {
+                *k = water.kinematics(*p);
             }
-            if self.coriolis {
-                f += self.coriolis_force(i, vel, ws);
+            for (i, &(u_w, a_w)) in nodes.zip(kinematics.iter()) {
+                let mut f = Vec2::new(0.0, -self.weight_per_length * tributary[i]);
+                let m = node_mass[i];
+                let mut mass = Sym2 {
+                    xx: m,
+                    xy: 0.0,
+                    yy: m,
+                };
+                let relative = u_w - vel[i];
+                if i > 0 {
+                    half_element(i - 1, relative, a_w, &mut f, &mut mass);
+                }
+                if i < n {
+                    half_element(i, relative, a_w, &mut f, &mut mass);
+                }
+                if self.coriolis {
+                    f += self.coriolis_force(i, vel, ws);
+                }
+                if let Some(b) = &self.seabed {
+                    let penetration = -b.depth - pos[i].y;
+                    let normal = normal_reaction(
+                        b.normal_stiffness,
+                        b.normal_damping,
+                        d_e,
+                        tributary[i],
+                        penetration,
+                        vel[i].y,
+                    );
+                    f.y += normal;
+                    f.x += friction(
+                        b.friction_coefficient,
+                        normal,
+                        vel[i].x,
+                        b.friction_velocity,
+                    );
+                }
+                ws.force[i] += f;
+                ws.mass[i] = mass;
             }
-            if let Some(b) = &self.seabed {
-                let penetration = -b.depth - pos[i].y;
-                let normal = normal_reaction(
-                    b.normal_stiffness,
-                    b.normal_damping,
-                    d_e,
-                    self.tributary[i],
-                    penetration,
-                    vel[i].y,
-                );
-                f.y += normal;
-                f.x += friction(
-                    b.friction_coefficient,
-                    normal,
-                    vel[i].x,
-                    b.friction_velocity,
-                );
-            }
-            ws.force[i] += f;
-            ws.mass[i] = mass;
         }
     }
 

@@ -18,9 +18,13 @@ pub mod environment;
 pub mod integrate;
 pub mod loads;
 pub mod model;
+pub mod modes;
 pub mod output;
 pub mod post;
 pub mod simulation;
+pub mod statics;
+pub mod stiffness;
+mod trig;
 pub mod vec2;
 
 pub use simulation::{RunFailure, RunReport, Simulation, SimulationError};

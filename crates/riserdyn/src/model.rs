@@ -259,6 +259,17 @@ pub enum Integrator {
     },
 }
 
+/// The configuration a run starts from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Start {
+    /// The elastic catenary through the pins (the paper's start): close to equilibrium,
+    /// not at it, so a start-up transient follows.
+    Catenary,
+    /// The static equilibrium of the discrete model (Newton–Raphson from the catenary):
+    /// no transient in still water.
+    Static,
+}
+
 /// Run settings.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Simulation {
@@ -268,6 +279,8 @@ pub struct Simulation {
     pub output_interval: f64,
     /// Integrator.
     pub integrator: Integrator,
+    /// Initial configuration.
+    pub start: Start,
 }
 
 /// One complete, validated simulation case.

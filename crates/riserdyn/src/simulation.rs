@@ -11,13 +11,14 @@ use crate::assembly::{RiserSystem, Workspace};
 use crate::catenary::{Catenary, CatenaryError, CatenaryProblem};
 use crate::ends::{PinPath, PinState};
 use crate::integrate::dormand_prince::DormandPrince;
-use crate::integrate::rk4::{stable_step, Rk4};
+use crate::integrate::rk4::{stable_step, Rk4, REAL_AXIS_LIMIT};
 use crate::integrate::{IntegrationError, Integrator, OdeSystem, Statistics};
 use crate::loads::axial::{external_pressure, strain_for_effective_tension, PressureTerms};
 use crate::loads::contents::InternalFlow;
 use crate::loads::weight::submerged_weight_per_length;
-use crate::model::{Case, Integrator as IntegratorChoice};
+use crate::model::{Case, Integrator as IntegratorChoice, Start};
 use crate::output::{RecordError, Recorder, Sample};
+use crate::statics::{solve_statics, StaticSolution, StaticsError, StaticsOptions};
 use crate::vec2::Vec2;
 
 /// Why a simulation could not start or did not finish.
@@ -29,6 +30,9 @@ pub enum SimulationError {
     /// No initial catenary through the pins.
     #[error("no initial shape: {0}")]
     InitialShape(#[from] CatenaryError),
+    /// The static solution did not converge.
+    #[error("no static start: {0}")]
+    Statics(#[from] StaticsError),
     /// The solution diverged.
     #[error("the simulation diverged at t = {time:.6} s near node {node} of {nodes}: {detail}")]
     Diverged {
@@ -78,6 +82,7 @@ pub struct Simulation {
     pins: [PinPath; 2],
     initial: Vec<Vec2>,
     catenary: Catenary,
+    statics: Option<StaticSolution>,
     warnings: Vec<String>,
 }
 
@@ -245,7 +250,15 @@ impl Simulation {
             seabed: case.seabed.as_ref().map(|b| -b.depth),
             strain: &strain,
         })?;
-        let initial = catenary.nodes(r.elements);
+        let mut initial = catenary.nodes(r.elements);
+        let statics = match case.simulation.start {
+            Start::Catenary => None,
+            Start::Static => {
+                let s = solve_statics(case, &initial, StaticsOptions::default())?;
+                initial.clone_from(&s.positions);
+                Some(s)
+            }
+        };
         let system = RiserSystem::new(case, &initial);
         let warnings = pressure_warning(&system, &initial, r.element_length())
             .into_iter()
@@ -256,6 +269,7 @@ impl Simulation {
             pins,
             initial,
             catenary,
+            statics,
             warnings,
         })
     }
@@ -305,6 +319,12 @@ impl Simulation {
         &self.catenary
     }
 
+    /// The static solution the run starts from (`start = "static"`), with its iterations
+    /// and residual.
+    pub fn statics(&self) -> Option<&StaticSolution> {
+        self.statics.as_ref()
+    }
+
     /// Initial node positions, m.
     pub fn initial_positions(&self) -> &[Vec2] {
         &self.initial
@@ -327,16 +347,23 @@ impl Simulation {
     }
 
     /// Nominal step of the fixed-step integrator, s: the case's, or `courant` times the
-    /// RK4 stability limit of the damped axial chain ([`stable_step`]) with ω_max
-    /// bounded by [`RiserSystem::max_frequency_bound`].
+    /// smaller of the RK4 stability limit of the damped axial chain ([`stable_step`],
+    /// ω_max bounded by [`RiserSystem::max_frequency_bound`]) and RK4's real-axis limit
+    /// over the seabed friction's decay rate ([`RiserSystem::seabed_damping_rate`]).
     pub fn fixed_time_step(&self) -> Option<f64> {
         match self.case.simulation.integrator {
             IntegratorChoice::Rk4 { time_step, courant } => Some(time_step.unwrap_or_else(|| {
-                courant
-                    * stable_step(
-                        self.system.max_frequency_bound(),
-                        self.case.riser.damping_ratio,
-                    )
+                let oscillatory = stable_step(
+                    self.system.max_frequency_bound(),
+                    self.case.riser.damping_ratio,
+                );
+                let rate = self.system.seabed_damping_rate();
+                let decay = if rate > 0.0 {
+                    REAL_AXIS_LIMIT / rate
+                } else {
+                    f64::INFINITY
+                };
+                courant * oscillatory.min(decay)
             })),
             IntegratorChoice::DormandPrince { .. } => None,
         }

@@ -29,6 +29,9 @@ pub struct AiryWave {
     phase: f64,
     /// Water depth for finite-depth kinematics (None: deep water), m.
     depth: Option<f64>,
+    /// 1 / (1 − e^{−2 k d}) for finite depth (1 in deep water), fixed per wave so that
+    /// the kinematics need no division or third `exp` per point.
+    inv_depth_factor: f64,
     /// Build-up time, s.
     ramp: f64,
 }
@@ -79,12 +82,14 @@ impl AiryWave {
             WaveTheory::Deep => (omega * omega / gravity, None),
             WaveTheory::Finite => (finite_depth_wavenumber(omega, gravity, depth), Some(depth)),
         };
+        let inv_depth_factor = depth.map_or(1.0, |d| 1.0 / (1.0 - (-2.0 * wavenumber * d).exp()));
         Self {
             amplitude: 0.5 * waves.height,
             omega,
             wavenumber,
             phase: waves.phase,
             depth,
+            inv_depth_factor,
             ramp: waves.ramp,
         }
     }
@@ -145,11 +150,12 @@ impl WaveAtTime<'_> {
                 // cosh k(y+d)/sinh kd and sinh k(y+d)/sinh kd in exponential form.
                 let e_up = (k * p.y).exp();
                 let e_dn = (-k * (p.y + 2.0 * d)).exp();
-                let den = 1.0 - (-2.0 * k * d).exp();
-                ((e_up + e_dn) / den, (e_up - e_dn) / den)
+                let inv = w.inv_depth_factor;
+                ((e_up + e_dn) * inv, (e_up - e_dn) * inv)
             }
         };
-        let (sin_kx, cos_kx) = (k * p.x).sin_cos();
+        // The table-driven sin_cos: libm's took a third of the run time here.
+        let (sin_kx, cos_kx) = crate::trig::sin_cos(k * p.x);
         let c = cos_kx * self.cos_b + sin_kx * self.sin_b;
         let s = sin_kx * self.cos_b - cos_kx * self.sin_b;
         let aw = w.amplitude * w.omega;

@@ -139,6 +139,10 @@ impl Integrator for Rk4 {
     }
 }
 
+/// RK4's stability limit on the negative real axis: |R(−x)| ≤ 1 for 0 ≤ x ≤ 2.785293…
+/// (the real root of 1 − x + x²/2 − x³/6 + x⁴/24 = 1 other than 0).
+pub const REAL_AXIS_LIMIT: f64 = 2.785_293_563_405_282;
+
 /// |R(z)| of RK4's stability function R(z) = 1 + z + z²/2 + z³/6 + z⁴/24 at z = x + iy.
 fn amplification(x: f64, y: f64) -> f64 {
     // Horner in complex arithmetic: R = 1 + z(1 + z(1/2 + z(1/6 + z/24))).
@@ -186,6 +190,13 @@ pub fn stable_step(omega_max: f64, damping_ratio: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn real_axis_limit_is_the_stability_boundary() {
+        assert!((amplification(-REAL_AXIS_LIMIT, 0.0) - 1.0).abs() < 1e-12);
+        assert!(amplification(-REAL_AXIS_LIMIT * 0.999, 0.0) < 1.0);
+        assert!(amplification(-REAL_AXIS_LIMIT * 1.001, 0.0) > 1.0);
+    }
 
     #[test]
     fn stable_step_limits() {

@@ -20,8 +20,11 @@
 //!   effective tension (eq. 11).
 
 use crate::loads::axial::PressureTerms;
+use crate::loads::bending::turning_angle;
 use crate::model::{Contents, Flow, Riser, SlugModel};
+use crate::trig::sin_cos;
 use crate::vec2::Vec2;
+use std::f64::consts::{FRAC_PI_2, PI};
 
 /// The contents of one element at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -107,15 +110,64 @@ pub fn inclination(tangent: Vec2) -> f64 {
     tangent.y.atan2(tangent.x.abs())
 }
 
+/// An element's unit tangent in the initial shape and its inclination (rad), the
+/// reference from which slug model 2 finds the current inclination without `atan2`.
+#[derive(Clone, Copy, Debug)]
+struct ReferenceTangent {
+    tangent: Vec2,
+    inclination: f64,
+    /// +1 when the element runs towards +x, −1 towards −x: inclination mirrors the
+    /// direction angle of an element running towards −x, so it turns the other way.
+    sign: f64,
+}
+
+impl ReferenceTangent {
+    /// The reference of an element of unit tangent `tangent`; None for a vertical one
+    /// (its inclination does not follow its turning continuously).
+    fn new(tangent: Vec2) -> Option<Self> {
+        (tangent.x != 0.0).then(|| Self {
+            tangent,
+            inclination: inclination(tangent),
+            sign: tangent.x.signum(),
+        })
+    }
+
+    /// The inclination (rad) of unit tangent `tangent`, as [`inclination`] gives it:
+    /// the reference inclination plus (or, towards −x, minus) the turning angle φ from
+    /// the reference tangent. The direction angle turns by φ exactly; while the sum
+    /// stays inside (−π/2, π/2) the element still runs the reference's way in x, so
+    /// the sum is its inclination (to rounding: half an ulp of the sum, a few of φ).
+    /// Beyond, `atan2`. For the small φ of a riser in service (|φ| ≤ 5.7°) the turning
+    /// angle is an exact series ([`turning_angle`]), several times cheaper than
+    /// `atan2`; larger φ fall back to `atan2` inside it.
+    fn inclination_of(&self, tangent: Vec2) -> f64 {
+        let theta = self.inclination + self.sign * turning_angle(self.tangent, tangent);
+        if theta.abs() < FRAC_PI_2 {
+            theta
+        } else {
+            inclination(tangent)
+        }
+    }
+}
+
 /// The density wave's phase functions on one element: sin and cos of k s − ω t at the
 /// element's start, midpoint and end.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 struct Phases {
+    /// Wave number k, rad/m.
+    k: f64,
     /// 1/k, m/rad.
     inv_k: f64,
     sin: [f64; 3],
     cos: [f64; 3],
 }
+
+/// Elements per block of [`InternalFlow::evaluate`]: the phases of a block are found
+/// first, stage by stage over the whole block, then the block's weights and pressures.
+/// Each stage is a long chain of dependent operations per element (slug model 2:
+/// inclination, a division for k, sin_cos); run element after element the chains
+/// hardly overlap, run as a stage over many elements they do (T5 ran a fifth faster).
+const BLOCK: usize = 32;
 
 /// How the wave number is found for each element.
 #[derive(Clone, Debug)]
@@ -137,6 +189,10 @@ enum Wave {
         l_min: f64,
         l_max: f64,
         velocity: f64,
+        /// Per element, the initial tangent, set with the limits by
+        /// [`InternalFlow::resolve_inclination_limits`] (empty before: `atan2` then;
+        /// None for a vertical element).
+        reference: Vec<Option<ReferenceTangent>>,
     },
 }
 
@@ -201,6 +257,7 @@ impl InternalFlow {
                 l_min: *wavelength_min,
                 l_max: *wavelength_max,
                 velocity: flow.velocity,
+                reference: Vec::new(),
             },
         };
         let lambda = friction_factor(flow.roughness, riser.inner_diameter);
@@ -218,14 +275,27 @@ impl InternalFlow {
     }
 
     /// Sets slug model 2's inclination limits not given in the case to the least and
-    /// greatest element inclination of the shape `initial` (node positions, m).
+    /// greatest element inclination of the shape `initial` (node positions, m), and
+    /// keeps that shape's element tangents as the references from which
+    /// [`evaluate`](Self::evaluate) finds the current inclinations (a fixed setting:
+    /// the result is the same to rounding from any reference, only cheaper from a near
+    /// one).
     pub fn resolve_inclination_limits(&mut self, initial: &[Vec2]) {
         if let Wave::Inclination {
             theta_min,
             theta_max,
+            reference,
             ..
         } = &mut self.wave
         {
+            // The unit tangent as the force evaluation computes it.
+            *reference = initial
+                .windows(2)
+                .map(|w| {
+                    let d = w[1] - w[0];
+                    ReferenceTangent::new(d * (1.0 / d.norm()))
+                })
+                .collect();
             let angles = || initial.windows(2).map(|w| inclination(w[1] - w[0]));
             if theta_min.is_nan() {
                 *theta_min = angles().fold(f64::INFINITY, f64::min);
@@ -293,8 +363,10 @@ impl InternalFlow {
         self.mean_density
     }
 
-    /// Slug wave number k (rad/m) and circular frequency ω (rad/s) of element `j` with
-    /// unit tangent `tangent` (None without a density wave).
+    /// Slug wave number k (rad/m) and circular frequency ω (rad/s) of an element with
+    /// unit tangent `tangent` (None without a density wave). For model 2 this takes the
+    /// inclination from `atan2`; [`evaluate`](Self::evaluate) finds the same, to
+    /// rounding, from the element's initial tangent.
     pub fn wave_of(&self, tangent: Vec2) -> Option<(f64, f64)> {
         match &self.wave {
             Wave::None => None,
@@ -305,6 +377,7 @@ impl InternalFlow {
                 l_min,
                 l_max,
                 velocity,
+                ..
             } => {
                 let ls = inclination_wavelength(
                     inclination(tangent),
@@ -315,44 +388,6 @@ impl InternalFlow {
                 );
                 let k = 2.0 * std::f64::consts::PI / ls;
                 Some((k, k * velocity))
-            }
-        }
-    }
-
-    fn phases(&self, j: usize, tangent: Vec2, t: f64, time_trig: (f64, f64)) -> Option<Phases> {
-        let (sin_wt, cos_wt) = time_trig;
-        match &self.wave {
-            Wave::None => None,
-            Wave::Constant {
-                k, sin_ks, cos_ks, ..
-            } => {
-                // sin(ks − ωt) = sin ks cos ωt − cos ks sin ωt; cos(ks − ωt) = cos ks cos ωt + sin ks sin ωt.
-                let mut p = Phases {
-                    inv_k: 1.0 / k,
-                    sin: [0.0; 3],
-                    cos: [0.0; 3],
-                };
-                for h in 0..3 {
-                    let (s, c) = (sin_ks[2 * j + h], cos_ks[2 * j + h]);
-                    p.sin[h] = s * cos_wt - c * sin_wt;
-                    p.cos[h] = c * cos_wt + s * sin_wt;
-                }
-                Some(p)
-            }
-            Wave::Inclination { .. } => {
-                let (k, omega) = self.wave_of(tangent)?;
-                // The start's phase, then the midpoint and end by rotating through
-                // half an element, k L0 / 2: two sin_cos instead of three.
-                let s0 = j as f64 * self.unstretched;
-                let (sin0, cos0) = (k * s0 - omega * t).sin_cos();
-                let (sin_d, cos_d) = (0.5 * k * self.unstretched).sin_cos();
-                let (sin1, cos1) = (sin0 * cos_d + cos0 * sin_d, cos0 * cos_d - sin0 * sin_d);
-                let (sin2, cos2) = (sin1 * cos_d + cos1 * sin_d, cos1 * cos_d - sin1 * sin_d);
-                Some(Phases {
-                    inv_k: 1.0 / k,
-                    sin: [sin0, sin1, sin2],
-                    cos: [cos0, cos1, cos2],
-                })
             }
         }
     }
@@ -402,54 +437,254 @@ impl InternalFlow {
         out: &mut [ContentsState],
     ) {
         let n = out.len();
+        match &self.wave {
+            Wave::None => self.fill(pos, length, out, None::<fn(usize, &mut [Phases])>),
+            Wave::Constant {
+                k,
+                omega,
+                sin_ks,
+                cos_ks,
+            } => {
+                let (sin_wt, cos_wt) = (omega * t).sin_cos();
+                let (k, inv_k) = (*k, 1.0 / k);
+                let (sin_ks, cos_ks) = (&sin_ks[..2 * n + 1], &cos_ks[..2 * n + 1]);
+                let phases = |lo: usize, block: &mut [Phases]| {
+                    for (j, p) in (lo..).zip(block.iter_mut()) {
+                        // sin(ks − ωt) = sin ks cos ωt − cos ks sin ωt;
+                        // cos(ks − ωt) = cos ks cos ωt + sin ks sin ωt.
+                        let (sin_ks, cos_ks) =
+                            (&sin_ks[2 * j..2 * j + 3], &cos_ks[2 * j..2 * j + 3]);
+                        *p = Phases {
+                            k,
+                            inv_k,
+                            sin: [0, 1, 2].map(|h| sin_ks[h] * cos_wt - cos_ks[h] * sin_wt),
+                            cos: [0, 1, 2].map(|h| cos_ks[h] * cos_wt + sin_ks[h] * sin_wt),
+                        };
+                    }
+                };
+                self.fill(pos, length, out, Some(phases))
+            }
+            Wave::Inclination {
+                theta_min,
+                theta_max,
+                l_min,
+                l_max,
+                velocity,
+                reference,
+            } => {
+                let tangent = &tangent[..n];
+                let (l0, (th_min, th_max)) = (self.unstretched, (*theta_min, *theta_max));
+                // Eq. 28 as L_s = (θ − θ_max) · slope + L_s_min: one division per call.
+                let slope = (l_max - l_min) / (th_min - th_max);
+                let phases = |lo: usize, block: &mut [Phases]| {
+                    // Stage 1: each element's wave number from its current inclination.
+                    let tangent = &tangent[lo..lo + block.len()];
+                    for ((j, p), &tj) in (lo..).zip(block.iter_mut()).zip(tangent) {
+                        let theta = match reference.get(j) {
+                            Some(Some(r)) => r.inclination_of(tj),
+                            _ => inclination(tj),
+                        };
+                        let ls = (theta.clamp(th_min, th_max) - th_max) * slope + l_min;
+                        (p.k, p.inv_k) = (2.0 * PI / ls, ls * (0.5 / PI));
+                    }
+                    // Stage 2: the start's phase, then the midpoint and end by rotating
+                    // through half an element, k L0 / 2: two sin_cos instead of three.
+                    for (j, p) in (lo..).zip(block.iter_mut()) {
+                        let (k, s0) = (p.k, j as f64 * l0);
+                        let (sin0, cos0) = sin_cos(k * s0 - k * velocity * t);
+                        let (sin_d, cos_d) = sin_cos(0.5 * k * l0);
+                        let (sin1, cos1) =
+                            (sin0 * cos_d + cos0 * sin_d, cos0 * cos_d - sin0 * sin_d);
+                        let (sin2, cos2) =
+                            (sin1 * cos_d + cos1 * sin_d, cos1 * cos_d - sin1 * sin_d);
+                        (p.sin, p.cos) = ([sin0, sin1, sin2], [cos0, cos1, cos2]);
+                    }
+                };
+                self.fill(pos, length, out, Some(phases))
+            }
+        }
+    }
+
+    /// [`evaluate`](Self::evaluate) with the density wave's phases: `phases(lo, block)`
+    /// fills `block[i]` with those of element `lo + i` (None: constant density). Inlined
+    /// into each wave model's call, so each model's loops are compiled apart with no
+    /// per-element dispatch.
+    #[inline(always)]
+    fn fill(
+        &self,
+        pos: &[Vec2],
+        length: &[f64],
+        out: &mut [ContentsState],
+        phases: Option<impl Fn(usize, &mut [Phases])>,
+    ) {
+        let n = out.len();
+        let (pos, length) = (&pos[..=n], &length[..n]);
         let (g, ai, l0) = (self.gravity, self.inner_area, self.unstretched);
+        let (inv_g, inv_l0) = (1.0 / g, 1.0 / l0);
         let (rho_m, rho_f) = (self.mean_density, self.amplitude);
         let mass_flux = rho_m * self.flow.velocity;
-        let time_trig = match &self.wave {
-            Wave::Constant { omega, .. } => (omega * t).sin_cos(),
-            _ => (0.0, 1.0),
-        };
-        // From the top down: density, weight, and the fluctuating pressure at each
-        // midpoint, the weight per area of the fluctuation in the column above it.
+        // From the top down, a block at a time: density, weight, and the fluctuating
+        // pressure at each midpoint, the weight per area of the fluctuation in the column
+        // above it.
+        let mut block = [Phases::default(); BLOCK];
         let mut above = 0.0;
-        for j in (0..n).rev() {
-            let (density, fluctuation, upper_half) = match self.phases(j, tangent[j], t, time_trig)
-            {
-                None => (rho_m, 0.0, 0.0),
-                // ∫ ρ_f sin(k s − ωt) ds = (ρ_f / k)[cos(k s_a − ωt) − cos(k s_b − ωt)].
-                Some(p) => (
-                    rho_m + rho_f * p.sin[1],
-                    rho_f * p.inv_k * (p.cos[0] - p.cos[2]),
-                    rho_f * p.inv_k * (p.cos[1] - p.cos[2]),
-                ),
-            };
-            // dy/ds is constant on an element (s unstretched).
-            let dy_ds = (pos[j + 1].y - pos[j].y) / l0;
-            let weight = g * ai * (rho_m * l0 + fluctuation);
-            out[j] = ContentsState {
-                pressure: above + g * dy_ds * upper_half,
-                density,
-                velocity: mass_flux / density,
-                weight,
-                mass: if self.flow.in_inertia {
-                    weight / g
-                } else {
-                    0.0
-                },
-            };
-            above += g * dy_ds * fluctuation;
+        let mut hi = n;
+        while hi > 0 {
+            let lo = hi.saturating_sub(BLOCK);
+            let block = &mut block[..hi - lo];
+            if let Some(phases) = &phases {
+                phases(lo, block);
+            }
+            for j in (lo..hi).rev() {
+                let (density, fluctuation, upper_half) = match phases {
+                    None => (rho_m, 0.0, 0.0),
+                    // ∫ ρ_f sin(k s − ωt) ds = (ρ_f / k)[cos(k s_a − ωt) − cos(k s_b − ωt)].
+                    Some(_) => {
+                        let p = &block[j - lo];
+                        (
+                            rho_m + rho_f * p.sin[1],
+                            rho_f * p.inv_k * (p.cos[0] - p.cos[2]),
+                            rho_f * p.inv_k * (p.cos[1] - p.cos[2]),
+                        )
+                    }
+                };
+                // dy/ds is constant on an element (s unstretched).
+                let dy_ds = (pos[j + 1].y - pos[j].y) * inv_l0;
+                let weight = g * ai * (rho_m * l0 + fluctuation);
+                out[j] = ContentsState {
+                    pressure: above + g * dy_ds * upper_half,
+                    density,
+                    velocity: mass_flux / density,
+                    weight,
+                    mass: if self.flow.in_inertia {
+                        weight * inv_g
+                    } else {
+                        0.0
+                    },
+                };
+                above += g * dy_ds * fluctuation;
+            }
+            hi = lo;
         }
         // From the bottom up: the steady pressure, from the external pressure at the
         // lower pin plus the margin, less the hydrostatic head and the friction loss
         // over the stretched length (eq. 43).
         let p_inlet = self.inlet_pressure(pos[0].y);
         let mut run = 0.0;
-        for j in 0..n {
-            let y_mid = 0.5 * (pos[j].y + pos[j + 1].y);
-            let along = run + 0.5 * length[j];
-            out[j].pressure +=
+        for ((c, w), &l) in out.iter_mut().zip(pos.windows(2)).zip(length) {
+            let y_mid = 0.5 * (w[0].y + w[1].y);
+            let along = run + 0.5 * l;
+            c.pressure +=
                 steady_pressure(p_inlet, rho_m, g, self.head_loss, pos[0].y, y_mid, along);
-            run += length[j];
+            run += l;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Contents, Flow, Riser, SlugModel};
+
+    /// Unit vector at direction angle `a` (rad).
+    fn unit(a: f64) -> Vec2 {
+        Vec2::new(a.cos(), a.sin())
+    }
+
+    #[test]
+    fn inclination_from_a_reference_matches_atan2() {
+        let turns = [
+            0.0, 1e-9, -3e-7, 1e-4, -2e-3, 0.013, -0.049, 0.09, -0.099, 0.3, -0.7, 1.6, -2.5,
+        ];
+        for i in -314..=314 {
+            let a0 = i as f64 * 0.01;
+            let Some(r) = ReferenceTangent::new(unit(a0)) else {
+                continue;
+            };
+            for phi in turns {
+                let t = unit(a0 + phi);
+                let (ours, exact) = (r.inclination_of(t), inclination(t));
+                // Half an ulp of the sum, a few of φ, and the rounding of the vectors.
+                let tol = 4.0 * f64::EPSILON * (r.inclination.abs() + phi.abs() + exact.abs());
+                assert!(
+                    (ours - exact).abs() <= tol,
+                    "a0 {a0}, φ {phi}: {ours} vs {exact}"
+                );
+            }
+        }
+        assert!(ReferenceTangent::new(Vec2::new(0.0, 1.0)).is_none());
+    }
+
+    /// Slug model 2 on a 1400 m, 80-element riser with the given inclination limits.
+    fn model_2(limits: Option<(f64, f64)>) -> (Contents, Riser) {
+        let contents = Contents::Slug {
+            liquid_density: 900.0,
+            gas_density: 500.0,
+            model: SlugModel::Inclination {
+                wavelength_min: 2.44,
+                wavelength_max: 10.5,
+                inclination_min: limits.map(|l| l.0),
+                inclination_max: limits.map(|l| l.1),
+            },
+            flow: Flow {
+                velocity: 6.0,
+                inlet_overpressure: 1e6,
+                roughness: 4.5e-5,
+                in_inertia: true,
+                coriolis: false,
+            },
+        };
+        let riser = Riser {
+            length: 1400.0,
+            elements: 80,
+            outer_diameter: 0.396,
+            inner_diameter: 0.305,
+            mass_per_length: 165.0,
+            axial_stiffness: 5e8,
+            bending_stiffness: 1.208e5,
+            poisson_ratio: 0.5,
+            damping_ratio: 0.2,
+            drag_coefficient: 1.0,
+            added_mass_coefficient: 1.0,
+        };
+        (contents, riser)
+    }
+
+    #[test]
+    fn contents_from_reference_tangents_match_atan2() {
+        // A sagging shape, and the same moved by a few metres (elements turned by up to
+        // a few degrees, beyond the series of the turning angle at the sharpest bends).
+        let shape = |bend: f64| -> Vec<Vec2> {
+            (0..=80)
+                .map(|i| {
+                    let s = i as f64 / 80.0;
+                    Vec2::new(1200.0 * s, -555.0 + 550.0 * s * s + bend * (9.0 * s).sin())
+                })
+                .collect()
+        };
+        let (initial, moved) = (shape(0.0), shape(6.0));
+        let (contents, riser) = model_2(Some((-0.2, 1.2)));
+        let plain = InternalFlow::new(&contents, &riser, 1024.0, 9.81).unwrap();
+        let mut referenced = plain.clone();
+        referenced.resolve_inclination_limits(&initial);
+        assert_eq!(referenced.inclination_limits(), Some((-0.2, 1.2)));
+        let tangent: Vec<Vec2> = moved
+            .windows(2)
+            .map(|w| (w[1] - w[0]) * (1.0 / (w[1] - w[0]).norm()))
+            .collect();
+        let length: Vec<f64> = moved.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
+        let mut a = vec![ContentsState::default(); 80];
+        let mut b = a.clone();
+        for t in [0.0, 3.7, 123.4] {
+            plain.evaluate(t, &moved, &tangent, &length, &mut a);
+            referenced.evaluate(t, &moved, &tangent, &length, &mut b);
+            for (a, b) in a.iter().zip(&b) {
+                // The phase k s − ω t is thousands of radians: an ulp of the inclination
+                // moves the density by ~1e-13 of itself.
+                assert!((a.density - b.density).abs() <= 1e-11 * a.density);
+                assert!((a.weight - b.weight).abs() <= 1e-11 * a.weight.abs());
+                assert!((a.pressure - b.pressure).abs() <= 1e-11 * a.pressure.abs());
+            }
         }
     }
 }

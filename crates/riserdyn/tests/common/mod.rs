@@ -49,6 +49,7 @@ pub fn paper_case() -> Case {
                 time_step: None,
                 courant: 0.9,
             },
+            start: Start::Catenary,
         },
     }
 }

@@ -1,0 +1,145 @@
+//! `riserdyn modes`: static equilibrium, natural frequencies and mode shapes of a case,
+//! and (for slug flow of constant wavelength) the modes its slug load drives.
+
+use std::path::Path;
+
+use riserdyn::modes::{natural_modes, slug_participation, Modes, Participation};
+use riserdyn::statics::{solve_statics, StaticSolution, StaticsOptions};
+use riserdyn::{Simulation, Vec2};
+use riserdyn_io::case::LoadedCase;
+use serde_json::json;
+
+/// Everything the command computes.
+pub struct ModalAnalysis {
+    /// The static state.
+    pub statics: StaticSolution,
+    /// The lowest modes.
+    pub modes: Modes,
+    /// The slug load's participation, all computed modes, ranked (slug model 1 only).
+    pub participation: Option<Vec<Participation>>,
+    /// Slug frequency U_m / L_s, Hz (slug model 1 only).
+    pub slug_frequency: Option<f64>,
+}
+
+/// Statics from the catenary, then the lowest `count` modes; the participation ranking
+/// uses every mode of the model (all 2(N − 1)) so that no driven mode is missed.
+pub fn analyse(sim: &Simulation, count: usize) -> Result<ModalAnalysis, String> {
+    let case = sim.case();
+    let statics = solve_statics(
+        case,
+        &sim.catenary().nodes(case.riser.elements),
+        StaticsOptions::default(),
+    )
+    .map_err(|e| e.to_string())?;
+    let all = natural_modes(case, &statics.positions, usize::MAX).map_err(|e| e.to_string())?;
+    let participation = slug_participation(case, &statics.positions, &all);
+    let slug_frequency = crate::study::forcing_frequencies(case)
+        .into_iter()
+        .find(|(what, _)| what == "slug")
+        .map(|(_, f)| f);
+    let modes = Modes {
+        frequencies: all.frequencies[..count.min(all.frequencies.len())].to_vec(),
+        shapes: all.shapes[..count.min(all.shapes.len())].to_vec(),
+        modal_masses: all.modal_masses[..count.min(all.modal_masses.len())].to_vec(),
+        asymmetry: all.asymmetry,
+    };
+    Ok(ModalAnalysis {
+        statics,
+        modes,
+        participation,
+        slug_frequency,
+    })
+}
+
+fn points(p: &[Vec2]) -> Vec<[f64; 2]> {
+    p.iter().map(|v| [v.x, v.y]).collect()
+}
+
+/// The analysis as JSON: frequencies (Hz), periods (s), shapes ([x, y] per node, m,
+/// largest 1 m), the static shape, and the slug participation.
+pub fn to_json(loaded: &LoadedCase, a: &ModalAnalysis) -> serde_json::Value {
+    json!({
+        "program": "riserdyn",
+        "version": env!("CARGO_PKG_VERSION"),
+        "case": loaded.resolved,
+        "statics": {
+            "iterations": a.statics.iterations,
+            "residual_n": a.statics.residual,
+            "positions_m": points(&a.statics.positions),
+        },
+        "stiffness_asymmetry": a.modes.asymmetry,
+        "frequencies_hz": a.modes.frequencies,
+        "periods_s": a.modes.frequencies.iter().map(|f| 1.0 / f).collect::<Vec<_>>(),
+        "modal_masses_kg": a.modes.modal_masses,
+        "shapes_m": a.modes.shapes.iter().map(|s| points(s)).collect::<Vec<_>>(),
+        "slug_frequency_hz": a.slug_frequency,
+        "slug_participation": a.participation.as_ref().map(|p| p.iter().take(20).map(|q| json!({
+            "mode": q.mode + 1,
+            "frequency_hz": q.frequency,
+            "modal_force_n_per_sqrt_kg": q.modal_force,
+            "axial_participation": q.axial_participation,
+            "tension_response_n": q.tension_response,
+        })).collect::<Vec<_>>()),
+    })
+}
+
+/// A plain-text table of the analysis.
+pub fn to_text(a: &ModalAnalysis) -> String {
+    let mut s = format!(
+        "static equilibrium: {} Newton iterations, residual {:.2e} N; stiffness asymmetry {:.1e}\n\n mode   frequency (Hz)   period (s)\n",
+        a.statics.iterations, a.statics.residual, a.modes.asymmetry
+    );
+    for (k, f) in a.modes.frequencies.iter().enumerate() {
+        s.push_str(&format!("{:5}   {:14.5}   {:10.3}\n", k + 1, f, 1.0 / f));
+    }
+    if let (Some(p), Some(fs)) = (&a.participation, a.slug_frequency) {
+        s.push_str(&format!(
+            "\nslug load at {fs:.3} Hz: the modes it drives most (generalised force, mass-normalised), of all {}:\n mode   frequency (Hz)   modal force (N/kg^0.5)   tension response (N)\n",
+            p.len()
+        ));
+        for q in p.iter().take(10) {
+            s.push_str(&format!(
+                "{:5}   {:14.4}   {:22.3e}   {:20.3e}\n",
+                q.mode + 1,
+                q.frequency,
+                q.modal_force,
+                q.tension_response
+            ));
+        }
+        if let Some(near) = nearest(p, fs) {
+            s.push_str(&format!(
+                "nearest natural frequency to {fs:.3} Hz: mode {} at {:.4} Hz (modal-force rank {} of {})\n",
+                near.1.mode + 1,
+                near.1.frequency,
+                near.0 + 1,
+                p.len()
+            ));
+        }
+    }
+    s
+}
+
+/// The mode whose frequency is nearest `f` (Hz), with its rank in `p`.
+pub fn nearest(p: &[Participation], f: f64) -> Option<(usize, Participation)> {
+    p.iter()
+        .enumerate()
+        .min_by(|a, b| {
+            (a.1.frequency - f)
+                .abs()
+                .total_cmp(&(b.1.frequency - f).abs())
+        })
+        .map(|(i, q)| (i, *q))
+}
+
+/// Writes `modes.json` and `modes.csv` into `dir`.
+pub fn write(dir: &Path, loaded: &LoadedCase, a: &ModalAnalysis) -> std::io::Result<()> {
+    use std::io::Write;
+    std::fs::create_dir_all(dir)?;
+    riserdyn_io::results::summary::write_summary(&dir.join("modes.json"), &to_json(loaded, a))?;
+    let mut csv = riserdyn_io::results::atomic::AtomicFile::create(&dir.join("modes.csv"))?;
+    writeln!(csv, "mode,frequency_hz,period_s")?;
+    for (k, f) in a.modes.frequencies.iter().enumerate() {
+        writeln!(csv, "{},{},{}", k + 1, f, 1.0 / f)?;
+    }
+    csv.commit()
+}

@@ -1,0 +1,81 @@
+//! `riserdyn study` on a small study: every case gets its results directory, the study
+//! directory gets the report, and the results do not depend on the number of threads.
+
+use std::path::Path;
+use std::process::Command;
+
+const STUDY: &str = r#"
+name = "small"
+base = "default"
+set = ["simulation.duration=6"]
+start_up = 2.0
+snapshots = [0.0, 6.0]
+
+[[case]]
+name = "T2"
+description = "slug flow, L_s = 5.12 m"
+
+[[case]]
+name = "T5"
+set = ["contents.slug_model=inclination"]
+
+[[case]]
+name = "TB7"
+set = ["contents.model=none", "seabed.depth=555"]
+"#;
+
+fn study(dir: &Path, jobs: &str, out: &str) {
+    let o = Command::new(env!("CARGO_BIN_EXE_riserdyn"))
+        .current_dir(dir)
+        .args([
+            "study",
+            "small.toml",
+            "--out",
+            out,
+            "--jobs",
+            jobs,
+            "--quiet",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+#[test]
+fn results_are_identical_whatever_the_number_of_threads() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("small.toml"), STUDY).unwrap();
+    study(dir.path(), "1", "one");
+    study(dir.path(), "2", "two");
+    for case in ["T2", "T5", "TB7"] {
+        for file in ["timeseries.csv", "fields.nc"] {
+            let a = std::fs::read(dir.path().join("one").join(case).join(file)).unwrap();
+            let b = std::fs::read(dir.path().join("two").join(case).join(file)).unwrap();
+            assert!(a.len() > 100, "{case}/{file} is empty");
+            assert!(a == b, "{case}/{file} differs between 1 and 2 threads");
+        }
+    }
+    assert!(dir.path().join("one/study/report.md").exists());
+}
+
+#[test]
+fn a_bad_study_is_refused_before_anything_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("bad.toml"),
+        STUDY.replace("contents.model=none", "contents.model=nothing"),
+    )
+    .unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_riserdyn"))
+        .current_dir(dir.path())
+        .args(["study", "bad.toml", "--out", "o", "--quiet"])
+        .output()
+        .unwrap();
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(
+        e.contains("case TB7") && e.contains("contents.model"),
+        "{e}"
+    );
+    assert!(!dir.path().join("o").exists());
+}

@@ -1,0 +1,167 @@
+//! Static equilibrium of the discrete riser by Newton–Raphson with the analytic tangent
+//! stiffness ([`crate::stiffness`]), a limited step and a backtracking line search,
+//! from a start shape (normally the elastic catenary).
+//!
+//! The static state is the case in still water with its current, the contents at their
+//! mean density (slugs averaged out) with their steady pressure and momentum flux, and
+//! the seabed's elastic reaction. Seabed friction plays no part: it acts only against
+//! sliding velocity, which is zero at rest, so the laid part finds its frictionless
+//! equilibrium (with friction the static state of a laid line is not unique; the
+//! frictionless one is the usual reference, as in OrcaFlex's and MoorDyn's statics).
+
+use faer::linalg::solvers::Solve;
+use faer::Mat;
+
+use crate::assembly::{RiserSystem, Workspace};
+use crate::model::{Case, Contents};
+use crate::stiffness::{free_dofs, tangent_stiffness};
+use crate::vec2::Vec2;
+
+/// Settings of the static solver.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StaticsOptions {
+    /// Largest number of Newton iterations.
+    pub max_iterations: usize,
+    /// Converged when the largest nodal force residual is below this, N.
+    pub tolerance: f64,
+}
+
+impl Default for StaticsOptions {
+    fn default() -> Self {
+        Self {
+            max_iterations: 60,
+            tolerance: 1e-3,
+        }
+    }
+}
+
+/// A static equilibrium.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StaticSolution {
+    /// Node positions, m.
+    pub positions: Vec<Vec2>,
+    /// Newton iterations taken.
+    pub iterations: usize,
+    /// Largest nodal force residual at the end, N.
+    pub residual: f64,
+    /// Times the line search shortened a step.
+    pub step_cuts: usize,
+}
+
+/// The static solver did not converge.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("statics did not converge in {iterations} iterations: largest residual {residual:.3e} N at node {node}")]
+pub struct StaticsError {
+    /// Iterations taken.
+    pub iterations: usize,
+    /// Largest nodal force residual, N.
+    pub residual: f64,
+    /// Node where it is.
+    pub node: usize,
+}
+
+/// The case whose equilibrium statics seeks: no waves, contents at their mean density
+/// (a slug flow becomes a steady flow of ρ_m).
+pub fn static_case(case: &Case) -> Case {
+    let mut c = case.clone();
+    c.waves = None;
+    if let Contents::Slug { flow, .. } = &case.contents {
+        c.contents = Contents::Steady {
+            density: case.contents.mean_density(),
+            flow: flow.clone(),
+        };
+    }
+    c
+}
+
+/// Forces on the free nodes (x, y interleaved) and the largest nodal force and its node.
+fn residual(system: &RiserSystem, pos: &[Vec2], ws: &mut Workspace) -> (Vec<f64>, f64, usize) {
+    let n = system.elements();
+    system.evaluate(0.0, pos, &vec![Vec2::ZERO; n + 1], ws);
+    let f: Vec<f64> = (1..n)
+        .flat_map(|i| [ws.force[i].x, ws.force[i].y])
+        .collect();
+    let (mut worst, mut node) = (0.0, 1);
+    for i in 1..n {
+        let m = ws.force[i].norm();
+        if m > worst {
+            (worst, node) = (m, i);
+        }
+    }
+    (f, worst, node)
+}
+
+fn norm2(v: &[f64]) -> f64 {
+    v.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// Solves for the static equilibrium of `case` (see [`static_case`]) from the node
+/// positions `start` (m; the pins stay where `start` has them).
+pub fn solve_statics(
+    case: &Case,
+    start: &[Vec2],
+    options: StaticsOptions,
+) -> Result<StaticSolution, StaticsError> {
+    let case = static_case(case);
+    let system = RiserSystem::new(&case, start);
+    let n = system.elements();
+    let l0 = case.riser.element_length();
+    let mut ws = Workspace::new(n);
+    let mut pos = start.to_vec();
+    let (mut f, mut worst, mut node) = residual(&system, &pos, &mut ws);
+    let dofs = free_dofs(n);
+    let mut step_cuts = 0;
+    for iteration in 0..options.max_iterations {
+        if worst < options.tolerance {
+            return Ok(StaticSolution {
+                positions: pos,
+                iterations: iteration,
+                residual: worst,
+                step_cuts,
+            });
+        }
+        let k = tangent_stiffness(&system, &case, &pos, 0.0).restrict(&dofs);
+        let m = dofs.len();
+        let a = Mat::from_fn(m, m, |i, j| k.get(i, j));
+        let rhs = Mat::from_fn(m, 1, |i, _| f[i]);
+        let delta = a.partial_piv_lu().solve(&rhs);
+        let mut step: Vec<f64> = (0..m).map(|i| delta[(i, 0)]).collect();
+        // Limit the largest nodal move to a quarter element.
+        let largest = (0..m / 2)
+            .map(|i| step[2 * i].hypot(step[2 * i + 1]))
+            .fold(0.0, f64::max);
+        if largest > 0.25 * l0 {
+            let s = 0.25 * l0 / largest;
+            step.iter_mut().for_each(|v| *v *= s);
+        }
+        // Backtracking on the residual's 2-norm.
+        let f_norm = norm2(&f);
+        let mut alpha = 1.0;
+        loop {
+            let mut trial = pos.clone();
+            for i in 1..n {
+                trial[i] += Vec2::new(step[2 * (i - 1)], step[2 * (i - 1) + 1]) * alpha;
+            }
+            let (ft, wt, nt) = residual(&system, &trial, &mut ws);
+            if norm2(&ft) < (1.0 - 1e-4 * alpha) * f_norm || alpha < 1.0 / 64.0 {
+                (pos, f, worst, node) = (trial, ft, wt, nt);
+                break;
+            }
+            alpha *= 0.5;
+            step_cuts += 1;
+        }
+    }
+    if worst < options.tolerance {
+        return Ok(StaticSolution {
+            positions: pos,
+            iterations: options.max_iterations,
+            residual: worst,
+            step_cuts,
+        });
+    }
+    Err(StaticsError {
+        iterations: options.max_iterations,
+        residual: worst,
+        node,
+    })
+}

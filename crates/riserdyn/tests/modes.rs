@@ -1,0 +1,130 @@
+//! Natural frequencies against closed forms, and a free decay at the first frequency.
+
+mod common;
+
+use riserdyn::model::*;
+use riserdyn::modes::natural_modes;
+use riserdyn::output::MemoryRecorder;
+use riserdyn::statics::{solve_statics, StaticsOptions};
+use riserdyn::{Simulation, Vec2};
+
+/// A weightless straight line of `elements` elements between pins 100 m apart at
+/// y = −100, unstretched length `length`, axial stiffness 1e7 N, bending `ej`.
+fn straight(elements: usize, length: f64, ej: f64) -> (Case, Vec<Vec2>) {
+    let mut case = common::paper_case();
+    let area = std::f64::consts::PI * 0.396_f64.powi(2) / 4.0;
+    case.riser.elements = elements;
+    case.riser.length = length;
+    case.riser.axial_stiffness = 1e7;
+    case.riser.bending_stiffness = ej;
+    // Neutrally buoyant: no weight, so the line is straight.
+    case.riser.mass_per_length = 1024.0 * area;
+    case.ends.bottom = Vec2::new(0.0, -100.0);
+    case.ends.top = Vec2::new(100.0, -100.0);
+    case.waves = None;
+    let pos = (0..=elements)
+        .map(|i| Vec2::new(100.0 * i as f64 / elements as f64, -100.0))
+        .collect();
+    (case, pos)
+}
+
+/// Transverse mass per length: pipe plus normal added mass (C_a = 1), kg/m.
+fn transverse_mass() -> f64 {
+    2.0 * 1024.0 * std::f64::consts::PI * 0.396_f64.powi(2) / 4.0
+}
+
+#[test]
+fn taut_string_frequencies() {
+    // f_n = n / (2 L) sqrt(T / m), T = EA ε.
+    let (case, pos) = straight(80, 99.9, 0.0);
+    let tension = 1e7 * (100.0 / 99.9 - 1.0);
+    let modes = natural_modes(&case, &pos, 6).unwrap();
+    let string: Vec<f64> = modes.frequencies.iter().copied().take(4).collect();
+    for (k, f) in string.iter().enumerate() {
+        let exact = (k + 1) as f64 / 200.0 * (tension / transverse_mass()).sqrt();
+        eprintln!("string mode {}: {f:.6} Hz, exact {exact:.6} Hz", k + 1);
+        assert!(
+            (f / exact - 1.0).abs() < 0.01,
+            "mode {}: {f} vs {exact}",
+            k + 1
+        );
+        // Transverse: the shape moves in y.
+        let s = &modes.shapes[k];
+        assert!(s.iter().map(|v| v.x.abs()).fold(0.0, f64::max) < 1e-6);
+    }
+}
+
+#[test]
+fn pinned_beam_frequencies() {
+    // Euler–Bernoulli, pinned-pinned, no tension: f_n = (n π / L)² sqrt(EJ / m) / (2π).
+    let (case, pos) = straight(40, 100.0, 1e5);
+    let modes = natural_modes(&case, &pos, 4).unwrap();
+    for (k, f) in modes.frequencies.iter().take(3).enumerate() {
+        let n = (k + 1) as f64;
+        let exact = (n * std::f64::consts::PI / 100.0).powi(2) * (1e5 / transverse_mass()).sqrt()
+            / (2.0 * std::f64::consts::PI);
+        eprintln!("beam mode {}: {f:.6e} Hz, exact {exact:.6e} Hz", k + 1);
+        assert!(
+            (f / exact - 1.0).abs() < 0.02,
+            "mode {}: {f} vs {exact}",
+            k + 1
+        );
+    }
+}
+
+#[test]
+fn free_decay_oscillates_at_the_first_natural_frequency() {
+    let mut case = common::paper_case();
+    case.waves = None;
+    case.riser.damping_ratio = 0.0;
+    case.riser.drag_coefficient = 0.0;
+    case.simulation.duration = 200.0;
+    case.simulation.output_interval = 0.1;
+    case.simulation.integrator = Integrator::DormandPrince {
+        rtol: 1e-9,
+        atol: 1e-9,
+        max_step: 0.05,
+    };
+    let mut sim = Simulation::new(&case).unwrap();
+    let statics = solve_statics(&case, sim.initial_positions(), StaticsOptions::default()).unwrap();
+    let modes = natural_modes(&case, &statics.positions, 3).unwrap();
+    let shape = &modes.shapes[0];
+    let start: Vec<Vec2> = statics
+        .positions
+        .iter()
+        .zip(shape)
+        .map(|(p, s)| *p + *s * 0.2)
+        .collect();
+    sim.set_initial_positions(start).unwrap();
+    let mut rec = MemoryRecorder::default();
+    sim.run(&mut rec).unwrap();
+    // Modal coordinate: the displacement from statics projected on the shape.
+    let q: Vec<f64> = rec
+        .positions
+        .iter()
+        .map(|p| {
+            p.iter()
+                .zip(&statics.positions)
+                .zip(shape)
+                .map(|((a, b), s)| (*a - *b).dot(*s))
+                .sum()
+        })
+        .collect();
+    let ups: Vec<f64> = (1..q.len())
+        .filter(|&k| q[k - 1] < 0.0 && q[k] >= 0.0)
+        .map(|k| rec.time[k - 1] + q[k - 1] / (q[k - 1] - q[k]) * 0.1)
+        .collect();
+    let period = (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64;
+    let f = 1.0 / period;
+    eprintln!(
+        "free decay: {f:.5} Hz over {} cycles; first natural frequency {:.5} Hz",
+        ups.len() - 1,
+        modes.frequencies[0]
+    );
+    assert!(ups.len() >= 5);
+    assert!(
+        (f / modes.frequencies[0] - 1.0).abs() < 0.01,
+        "{f} vs {}",
+        modes.frequencies[0]
+    );
+}

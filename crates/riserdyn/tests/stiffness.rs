@@ -1,0 +1,77 @@
+//! The analytic tangent stiffness against finite differences of the model's forces.
+
+mod common;
+
+use riserdyn::assembly::Workspace;
+use riserdyn::model::*;
+use riserdyn::stiffness::tangent_stiffness;
+use riserdyn::{Simulation, Vec2};
+
+fn case(poisson_ratio: f64, seabed: bool, contents: bool) -> Case {
+    let mut c = common::paper_case();
+    c.riser.elements = 12;
+    c.riser.poisson_ratio = poisson_ratio;
+    c.waves = None;
+    if seabed {
+        c.seabed = Some(common::paper_seabed());
+    }
+    if contents {
+        c.contents = common::steady(700.0);
+    }
+    c
+}
+
+#[test]
+fn analytic_tangent_matches_finite_differences() {
+    for (nu, seabed, contents) in [(0.5, false, false), (0.0, false, true), (0.3, true, true)] {
+        let c = case(nu, seabed, contents);
+        let sim = Simulation::new(&c).unwrap();
+        let system = sim.system();
+        // A perturbed shape, so that every term (bending, penetration) is active.
+        let mut pos = sim.initial_positions().to_vec();
+        for (i, p) in pos.iter_mut().enumerate().skip(1).take(11) {
+            p.y += 0.3 * (i as f64).sin();
+            p.x += 0.2 * (i as f64 * 0.7).cos();
+        }
+        let k = tangent_stiffness(system, &c, &pos, 0.0);
+        let mut ws = Workspace::new(12);
+        let zero = vec![Vec2::ZERO; 13];
+        let (mut worst, mut size): (f64, f64) = (0.0, 0.0);
+        // Free degrees of freedom only (the pins sit on the seabed's kink).
+        for dof in 2..24 {
+            let h = 1e-5;
+            let bump = |p: &mut Vec<Vec2>, d: f64| {
+                if dof % 2 == 0 {
+                    p[dof / 2].x += d
+                } else {
+                    p[dof / 2].y += d
+                }
+            };
+            let mut p = pos.clone();
+            bump(&mut p, h);
+            system.evaluate(0.0, &p, &zero, &mut ws);
+            let fp: Vec<Vec2> = ws.force.clone();
+            bump(&mut p, -2.0 * h);
+            system.evaluate(0.0, &p, &zero, &mut ws);
+            for (i, (plus, minus)) in fp.iter().zip(&ws.force).enumerate().take(12).skip(1) {
+                let d = (*plus - *minus) * (-0.5 / h);
+                worst = worst
+                    .max((d.x - k.get(2 * i, dof)).abs())
+                    .max((d.y - k.get(2 * i + 1, dof)).abs());
+                size = size
+                    .max(k.get(2 * i, dof).abs())
+                    .max(k.get(2 * i + 1, dof).abs());
+            }
+        }
+        // Left out of K by design: the internal friction loss depends on the stretched
+        // length of the elements below, (1 − 2ν) ρ_m g J A_i per metre of stretch.
+        let omitted = system.flow().map_or(0.0, |f| {
+            (1.0 - 2.0 * nu) * f.mean_density() * 9.81 * f.head_loss() * c.riser.inner_area()
+        });
+        eprintln!("nu {nu} seabed {seabed} contents {contents}: worst {worst:.3e} N/m against {size:.3e}, omitted term {omitted:.3e}");
+        assert!(
+            worst < 1e-6 * size + omitted,
+            "nu {nu} seabed {seabed}: worst {worst} against {size}"
+        );
+    }
+}
