@@ -265,10 +265,13 @@ fn modes(
         error: anyhow::anyhow!(e),
     })?;
     print!("{}", modes_cmd::to_text(&analysis));
-    modes_cmd::write(out, &loaded, &analysis)
+    modes_cmd::write(out, &loaded, &analysis, &sim.arc_lengths())
         .with_context(|| format!("writing {}", out.display()))
         .map_err(io)?;
-    println!("wrote {}/modes.json and modes.csv", out.display());
+    println!(
+        "wrote {0}/modes.json, {0}/modes.csv and {0}/modes.png (.svg)",
+        out.display()
+    );
     Ok(())
 }
 

@@ -10,6 +10,7 @@ use riserdyn_io::case::LoadedCase;
 use serde_json::json;
 
 /// Everything the command computes.
+#[derive(Clone, Debug)]
 pub struct ModalAnalysis {
     /// The static state.
     pub statics: StaticSolution,
@@ -131,10 +132,65 @@ pub fn nearest(p: &[Participation], f: f64) -> Option<(usize, Participation)> {
         .map(|(i, q)| (i, *q))
 }
 
-/// Writes `modes.json` and `modes.csv` into `dir`.
-pub fn write(dir: &Path, loaded: &LoadedCase, a: &ModalAnalysis) -> std::io::Result<()> {
+/// The first (up to six) mode shapes along the riser: the normal and axial components
+/// of each node's modal displacement (largest 1 m) against unstretched arc length.
+fn figure(a: &ModalAnalysis, arc: &[f64]) -> crate::figures::Figure {
+    use crate::figures::{Figure, Panel, Series};
+    let pos = &a.statics.positions;
+    let n = pos.len() - 1;
+    // Node tangent: along the chord of the neighbours (the element's at the pins).
+    let tangent = |i: usize| {
+        let d = pos[(i + 1).min(n)] - pos[i.saturating_sub(1)];
+        d * (1.0 / d.norm())
+    };
+    let shown = a.modes.shapes.len().min(6);
+    let panel = |normal: bool| Panel {
+        title: if normal {
+            "Normal (transverse) component"
+        } else {
+            "Axial component"
+        }
+        .into(),
+        x_label: "Arc length from the lower pin (m)".into(),
+        y_label: "Modal displacement (m, largest 1)".into(),
+        series: (0..shown)
+            .map(|k| Series {
+                label: format!("mode {} ({:.4} Hz)", k + 1, a.modes.frequencies[k]),
+                color: k,
+                dashed: false,
+                points: (0..=n)
+                    .map(|i| {
+                        let (t, u) = (tangent(i), a.modes.shapes[k][i]);
+                        (arc[i], if normal { u.dot(t.perp()) } else { u.dot(t) })
+                    })
+                    .collect(),
+            })
+            .collect(),
+        markers: Vec::new(),
+        y_from_zero: false,
+        log_y: false,
+    };
+    Figure {
+        file: "modes".into(),
+        paper: String::new(),
+        title: "Lowest natural modes about the static equilibrium".into(),
+        caption: String::new(),
+        cases: Vec::new(),
+        columns: 1,
+        panels: vec![panel(true), panel(false)],
+    }
+}
+
+/// Writes `modes.json`, `modes.csv` and the figure `modes.png` / `modes.svg` into `dir`.
+pub fn write(
+    dir: &Path,
+    loaded: &LoadedCase,
+    a: &ModalAnalysis,
+    arc: &[f64],
+) -> std::io::Result<()> {
     use std::io::Write;
     std::fs::create_dir_all(dir)?;
+    crate::figures::render(&figure(a, arc), dir)?;
     riserdyn_io::results::summary::write_summary(&dir.join("modes.json"), &to_json(loaded, a))?;
     let mut csv = riserdyn_io::results::atomic::AtomicFile::create(&dir.join("modes.csv"))?;
     writeln!(csv, "mode,frequency_hz,period_s")?;

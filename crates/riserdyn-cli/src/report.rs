@@ -1134,7 +1134,9 @@ fn finding_moment(look: &Lookup<'_>) -> Finding {
         verdict: verdict(usize::from(widest == Some("T3")), usize::from(has3)),
         why: format!(
             "the largest moment range along the riser is {}'s (among the cases with contents: \
-             {}'s); per case (kN m): {}. Natural frequencies: not computed yet (issue 6).",
+             {}'s); per case (kN m): {}. Whether a natural frequency lies near 0.77 Hz, and \
+             which modes the slug load drives: see \"Natural frequencies and the resonance \
+             question\" below.",
             widest.unwrap_or("—"),
             largest_of(&with_contents(&ti), |n| n.moment_range.map(|v| v.0)).unwrap_or("—"),
             listing(&ti, |n| n.moment_range.map(|v| v.0), MOMENT)
@@ -1406,6 +1408,141 @@ fn departure_note(
 
 /// Writes the study's figures (`dir/figures/`), `report.md`, `report.html` and
 /// `summary.json` into `dir`.
+/// Natural frequencies of each case's static state beside its slug frequency, and the
+/// modes the slug load drives (modal force of the slug load, and the tension amplitude
+/// each mode carries in the undamped modal response), answering the paper's question
+/// whether a natural frequency near 0.77 Hz explains T3.
+fn modes_section(outcome: &StudyOutcome) -> Vec<Block> {
+    use crate::modes_cmd::nearest;
+    let mut blocks = vec![
+        Block::Heading(2, "Natural frequencies and the resonance question".into()),
+        Block::Para(
+            "Each case's static equilibrium (still water, mean contents) and its natural modes \
+             (riserdyn's modal analysis: tangent stiffness and mass with added mass and, when \
+             they move with the pipe, the contents). For slug flow of constant wavelength, the \
+             slug load (the density wave's nodal forces less the mean contents', at rest) is \
+             projected on every mode at the slug frequency: the modal force ranks the modes it \
+             drives; the tension response is that force over |ω_n² − ω²| times the mode's \
+             largest element tension change. In-plane modes of this catenary are dense (about \
+             0.02 Hz apart), so some mode is always near any frequency: what matters is whether \
+             a mode the slug load drives is near it."
+                .into(),
+        ),
+    ];
+    let mut rows = Vec::new();
+    let mut answers = Vec::new();
+    for c in &outcome.cases {
+        let Some(m) = &c.modal else {
+            rows.push(vec![
+                c.name.clone(),
+                "statics failed".into(),
+                String::new(),
+                String::new(),
+                String::new(),
+                String::new(),
+            ]);
+            continue;
+        };
+        let lowest = m
+            .modes
+            .frequencies
+            .iter()
+            .take(5)
+            .map(|v| f(*v, 4))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let (near, driven, strongest) = match (&m.participation, m.slug_frequency) {
+            (Some(p), Some(fs)) => {
+                let near = nearest(p, fs).map_or("—".into(), |(rank, q)| {
+                    format!(
+                        "mode {} at {} Hz (Δ {} Hz; modal-force rank {} of {})",
+                        q.mode + 1,
+                        f(q.frequency, 4),
+                        f(q.frequency - fs, 2),
+                        rank + 1,
+                        p.len()
+                    )
+                });
+                let driven = p
+                    .iter()
+                    .take(3)
+                    .map(|q| format!("{} ({} Hz)", q.mode + 1, f(q.frequency, 3)))
+                    .collect::<Vec<_>>()
+                    .join(", ");
+                let strongest = p
+                    .iter()
+                    .max_by(|a, b| a.tension_response.total_cmp(&b.tension_response))
+                    .map_or("—".into(), |q| {
+                        format!(
+                            "mode {} at {} Hz: {} N",
+                            q.mode + 1,
+                            f(q.frequency, 4),
+                            f(q.tension_response, 3)
+                        )
+                    });
+                if let (Some((rank, q)), Some(top)) = (nearest(p, fs), p.first()) {
+                    let mut by_response: Vec<_> = p.iter().collect();
+                    by_response.sort_by(|a, b| b.tension_response.total_cmp(&a.tension_response));
+                    let response_rank = by_response
+                        .iter()
+                        .position(|x| x.mode == q.mode)
+                        .unwrap_or(0)
+                        + 1;
+                    answers.push(format!(
+                        "{} (slug {} Hz): the nearest natural frequency is mode {} at {} Hz, {} Hz away; \
+                         it ranks {} of {} by the slug load's modal force and {} by the undamped \
+                         tension response ({} N); the load's largest modal force is on mode {} at {} Hz.",
+                        c.name,
+                        f(fs, 3),
+                        q.mode + 1,
+                        f(q.frequency, 4),
+                        f((q.frequency - fs).abs(), 2),
+                        rank + 1,
+                        p.len(),
+                        response_rank,
+                        f(q.tension_response, 3),
+                        top.mode + 1,
+                        f(top.frequency, 3)
+                    ));
+                }
+                (near, driven, strongest)
+            }
+            _ => ("—".into(), "—".into(), "—".into()),
+        };
+        let fs = m.slug_frequency.map_or("—".into(), |v| f(v, 3));
+        rows.push(vec![c.name.clone(), lowest, fs, near, driven, strongest]);
+    }
+    blocks.push(table(
+        &[
+            "Case",
+            "Lowest natural frequencies (Hz)",
+            "Slug frequency (Hz)",
+            "Nearest natural frequency",
+            "Modes driven most (modal force)",
+            "Largest tension response",
+        ],
+        rows,
+    ));
+    if !answers.is_empty() {
+        blocks.push(Block::Heading(3, "Answer".into()));
+        blocks.push(Block::List(answers));
+        blocks.push(Block::Para(
+            "Why the driven modes are so high: the slug wavelengths (2.44-10.5 m) are shorter than \
+             the elements (17.5 m). Each element integrates the density wave exactly, but the \
+             discrete load is the wave sampled once per element, an aliased pattern of long \
+             wavelength, and its strongest projections are on the element-scale, largely axial \
+             modes, which respond quasi-statically. A natural frequency near a slug frequency \
+             does not by itself mean resonance: the mode must also be driven, and the undamped \
+             tension response grows without bound as the gap closes, so a near coincidence \
+             (Δ below 0.005 Hz) of a moderately driven mode is the signature to look for: \
+             damping (drag, structural) then sets the amplitude. Resolving the slugs themselves \
+             needs elements shorter than half the slug wavelength (docs/model.md)."
+                .into(),
+        ));
+    }
+    blocks
+}
+
 pub fn write(dir: &Path, study: &Study, outcome: &StudyOutcome) -> io::Result<()> {
     let start = Instant::now();
     let fig_dir = dir.join("figures");
@@ -1491,6 +1628,7 @@ pub fn write(dir: &Path, study: &Study, outcome: &StudyOutcome) -> io::Result<()
         blocks.push(Block::Para(format!("**{}**: {}", x.verdict, x.why)));
         blocks.extend(x.details);
     }
+    blocks.extend(modes_section(outcome));
     blocks.push(Block::Heading(2, "Figures".into()));
     for fig in &figs {
         blocks.push(Block::Heading(3, format!("{}: {}", fig.paper, fig.title)));
@@ -1713,6 +1851,7 @@ set = ["contents.slug_wavelength=2.44", "seabed.depth=555"]
                     wall_time: 0.5,
                     arc_length_node: arc,
                     laid_length: if c.name == "TB1" { 300.0 } else { 0.0 },
+                    modal: None,
                 }
             })
             .collect();

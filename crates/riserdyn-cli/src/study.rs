@@ -43,6 +43,9 @@ pub struct CaseOutcome {
     pub arc_length_node: Vec<f64>,
     /// The initial catenary's laid length on the seabed, m.
     pub laid_length: f64,
+    /// Static equilibrium, the lowest natural modes, and (slug model 1) the modes the
+    /// slug load drives; `None` if statics failed.
+    pub modal: Option<crate::modes_cmd::ModalAnalysis>,
 }
 
 /// A whole study's results.
@@ -155,6 +158,7 @@ fn run_case(
         wall_time,
         arc_length_node: sim.arc_lengths(),
         laid_length: sim.catenary().laid_length(),
+        modal: crate::modes_cmd::analyse(&sim, 20).ok(),
     })
 }
 

@@ -248,3 +248,36 @@ fn a_diverging_run_stops_with_time_and_node_and_keeps_its_results() {
     assert_eq!(rows as u64, summary["outputs"].as_u64().unwrap());
     assert!(rows >= 1);
 }
+
+#[test]
+fn modes_prints_frequencies_and_writes_the_shapes() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = riserdyn(dir.path(), &["modes", "--count", "5", "--out", "m"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("frequency (Hz)") && text.contains("slug load at 1.172 Hz"),
+        "{text}"
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("m/modes.json")).unwrap())
+            .unwrap();
+    let f: Vec<f64> = json["frequencies_hz"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert_eq!(f.len(), 5);
+    assert!(f.windows(2).all(|w| w[0] <= w[1]) && f[0] > 0.0);
+    assert_eq!(json["shapes_m"].as_array().unwrap().len(), 5);
+    assert_eq!(json["shapes_m"][0].as_array().unwrap().len(), 81);
+    let csv = std::fs::read_to_string(dir.path().join("m/modes.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 6);
+    for figure in ["m/modes.png", "m/modes.svg"] {
+        assert!(
+            dir.path().join(figure).metadata().unwrap().len() > 10_000,
+            "{figure}"
+        );
+    }
+}

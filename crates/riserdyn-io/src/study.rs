@@ -194,12 +194,15 @@ pub fn load_study_str(text: &str, origin: &str, dir: Option<&Path>) -> Result<St
             return Err(format(format!("case name {:?} appears twice", c.name)));
         }
         let overrides: Vec<String> = raw.set.iter().chain(&c.set).cloned().collect();
-        let loaded =
+        let mut loaded =
             load_case_str(&base_text, &base_origin, &overrides).map_err(|e| StudyError::Case {
                 origin: origin.into(),
                 case: c.name.clone(),
                 error: Box::new(e),
             })?;
+        // The case is named by the study: "<study> <case>" in its results.
+        loaded.case.name = format!("{} {}", raw.name, c.name);
+        loaded.resolved["name"] = serde_json::Value::String(loaded.case.name.clone());
         cases.push(StudyCase {
             name: c.name,
             description: c.description,
@@ -255,6 +258,8 @@ mod tests {
                     assert!(!flow.coriolis);
                 }
             }
+            assert_eq!(s.cases[2].loaded.case.name, format!("{name} T3"));
+            assert_eq!(s.cases[2].loaded.resolved["name"], format!("{name} T3"));
             let t3 = &s.cases[2].loaded.case;
             assert!(
                 matches!(t3.contents, Contents::Slug { model: SlugModel::Constant { wavelength }, .. } if wavelength == 7.80)

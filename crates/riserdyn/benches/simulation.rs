@@ -12,8 +12,8 @@
 
 use riserdyn::assembly::Workspace;
 use riserdyn::model::{Contents, Integrator, SlugModel};
-use riserdyn::output::{RecordError, Recorder, Sample};
 use riserdyn::modes::natural_modes;
+use riserdyn::output::{RecordError, Recorder, Sample};
 use riserdyn::statics::{solve_statics, StaticsOptions};
 use riserdyn::{Simulation, Vec2};
 

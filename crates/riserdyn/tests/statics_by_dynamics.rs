@@ -36,6 +36,12 @@ fn free_hanging_run_settles_to_the_catenary_reactions() {
     let bottom = mean_of(&|k| rec.bottom_reaction[k].norm());
     let top_x = mean_of(&|k| rec.top_reaction[k].x);
     let bottom_x = mean_of(&|k| rec.bottom_reaction[k].x);
+    eprintln!(
+        "settled: top {top:.1} N (catenary {:.1}), bottom {bottom:.1} N ({:.1}), H {top_x:.1} N ({:.1})",
+        cat.top_tension(),
+        cat.bottom_tension(),
+        cat.horizontal_tension()
+    );
     // Force of the pin on the riser: the catenary's end tension, pointing outwards.
     let rel = |a: f64, b: f64| (a - b).abs() / b;
     assert!(
@@ -80,6 +86,10 @@ fn laid_run_keeps_the_catenary_touchdown() {
         .position(|p| p.y > seabed + 1e-6 && p.x > 1.0)
         .unwrap();
     let touchdown = (first_free as f64 - 0.5) * l0;
+    eprintln!(
+        "touchdown {touchdown:.1} m, catenary laid length {:.1} m",
+        cat.laid_length()
+    );
     assert!(
         (touchdown - cat.laid_length()).abs() < l0,
         "touchdown {touchdown} m vs catenary {} m",
