@@ -11,7 +11,7 @@
 //! * `force_evaluation`: one evaluation of every load on the 80-element riser.
 
 use riserdyn::assembly::Workspace;
-use riserdyn::model::{Contents, Integrator, SlugModel};
+use riserdyn::model::Integrator;
 use riserdyn::modes::natural_modes;
 use riserdyn::output::{RecordError, Recorder, Sample};
 use riserdyn::statics::{solve_statics, StaticsOptions};
@@ -63,17 +63,7 @@ fn default_case_400s_dormand_prince(bencher: divan::Bencher) {
 #[divan::bench(args = ["T5", "TB5"], sample_count = 3, sample_size = 1)]
 fn paper_t5(bencher: divan::Bencher, name: &str) {
     let mut case = common::paper_case();
-    case.contents = Contents::Slug {
-        liquid_density: 900.0,
-        gas_density: 500.0,
-        model: SlugModel::Inclination {
-            wavelength_min: 2.44,
-            wavelength_max: 10.5,
-            inclination_min: None,
-            inclination_max: None,
-        },
-        flow: common::paper_flow(),
-    };
+    case.contents = common::slug_inclination();
     if name == "TB5" {
         case.seabed = Some(common::paper_seabed());
     }

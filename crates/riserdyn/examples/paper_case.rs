@@ -20,17 +20,7 @@ fn main() {
         "2" => common::slug(5.12),
         "3" => common::slug(7.80),
         "4" => common::slug(10.5),
-        "5" => Contents::Slug {
-            liquid_density: 900.0,
-            gas_density: 500.0,
-            model: SlugModel::Inclination {
-                wavelength_min: 2.44,
-                wavelength_max: 10.5,
-                inclination_min: None,
-                inclination_max: None,
-            },
-            flow: common::paper_flow(),
-        },
+        "5" => common::slug_inclination(),
         "6" => common::steady(700.0),
         _ => Contents::None,
     };

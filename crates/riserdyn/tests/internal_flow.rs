@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{mean, paper_case, slug, steady};
+use common::{paper_case, slug, steady};
 use riserdyn::assembly::{RiserSystem, Workspace};
 use riserdyn::model::*;
 use riserdyn::output::{RecordError, Recorder, Sample};
@@ -204,18 +204,6 @@ fn wall_and_effective_tension_differ_by_the_pressure_and_momentum_terms() {
     assert!(check.0 < 1e-9, "worst relative mismatch {}", check.0);
 }
 
-/// One-sided amplitude of `x` (sampled every `dt` s) at `f` Hz.
-fn amplitude_at(x: &[f64], dt: f64, f: f64) -> f64 {
-    let m = mean(x);
-    let (mut re, mut im) = (0.0, 0.0);
-    for (k, v) in x.iter().enumerate() {
-        let w = 2.0 * std::f64::consts::PI * f * k as f64 * dt;
-        re += (v - m) * w.cos();
-        im -= (v - m) * w.sin();
-    }
-    2.0 * re.hypot(im) / x.len() as f64
-}
-
 #[test]
 fn t2_top_tension_shows_the_wave_and_the_slug_lines() {
     let mut case = paper_case();
@@ -225,7 +213,7 @@ fn t2_top_tension_shows_the_wave_and_the_slug_lines() {
     sim.run(&mut rec).unwrap();
     // 320 s = 32 wave periods = 375 slug periods (T_s = 64/75 s): both lines are exact.
     let top = &rec.top_tension()[800..4000];
-    let line = |f: f64| amplitude_at(top, 0.1, f);
+    let line = |f: f64| common::amplitude_at(top, 0.1, f);
     let (wave, slug_line) = (line(0.1), line(6.0 / 5.12));
     eprintln!(
         "T2 top tension: 0.1 Hz {wave:.1} N, 0.2 Hz {:.1} N, 1.1719 Hz {slug_line:.1} N",

@@ -6,20 +6,6 @@ use riserdyn::model::*;
 use riserdyn::output::MemoryRecorder;
 use riserdyn::{Simulation, Vec2};
 
-/// One-sided amplitude of the component of `x` (sampled every `dt` s) at frequency `f`
-/// (Hz): 2/N |Σ (x − mean) e^{−2πi f t}|, exact for a line when the record holds a
-/// whole number of its periods.
-fn amplitude_at(x: &[f64], dt: f64, f: f64) -> f64 {
-    let mean = common::mean(x);
-    let (mut re, mut im) = (0.0, 0.0);
-    for (k, v) in x.iter().enumerate() {
-        let w = 2.0 * std::f64::consts::PI * f * k as f64 * dt;
-        re += (v - mean) * w.cos();
-        im -= (v - mean) * w.sin();
-    }
-    2.0 * re.hypot(im) / x.len() as f64
-}
-
 #[test]
 fn top_tension_spectrum_has_the_wave_line_and_its_harmonics() {
     let case = common::paper_case();
@@ -28,7 +14,7 @@ fn top_tension_spectrum_has_the_wave_line_and_its_harmonics() {
     sim.run(&mut rec).unwrap();
     // After a 100 s start-up, 300 s = 30 wave periods.
     let top: Vec<f64> = rec.top_tension()[1000..4000].to_vec();
-    let line = |f: f64| amplitude_at(&top, 0.1, f);
+    let line = |f: f64| common::amplitude_at(&top, 0.1, f);
     let (a1, a2, a3) = (line(0.1), line(0.2), line(0.3));
     eprintln!("top tension lines: 0.1 Hz {a1:.1} N, 0.2 Hz {a2:.1} N, 0.3 Hz {a3:.1} N");
     let strongest = a1.max(a2);
@@ -80,11 +66,11 @@ fn the_top_pin_follows_its_prescribed_motion() {
     // The tension responds at the motion's period: after the ramp (4 periods of 48 s),
     // the top tension line at 1/12 Hz is far above the others.
     let top: Vec<f64> = rec.top_tension()[240..720].to_vec();
-    let a = amplitude_at(&top, 0.1, 1.0 / 12.0);
+    let a = common::amplitude_at(&top, 0.1, 1.0 / 12.0);
     eprintln!(
         "top motion: tension line {a:.1} N at 1/12 Hz, {:.1} N at 1/8 Hz",
-        amplitude_at(&top, 0.1, 1.0 / 8.0)
+        common::amplitude_at(&top, 0.1, 1.0 / 8.0)
     );
     assert!(a > 1e4, "response {a} N");
-    assert!(amplitude_at(&top, 0.1, 1.0 / 8.0) < 0.1 * a);
+    assert!(common::amplitude_at(&top, 0.1, 1.0 / 8.0) < 0.1 * a);
 }

@@ -99,3 +99,32 @@ pub fn steady(density: f64) -> Contents {
         flow: paper_flow(),
     }
 }
+
+/// The paper's T5 contents: slug model 2, wavelength 2.44 to 10.5 m with the inclination.
+pub fn slug_inclination() -> Contents {
+    Contents::Slug {
+        liquid_density: 900.0,
+        gas_density: 500.0,
+        model: SlugModel::Inclination {
+            wavelength_min: 2.44,
+            wavelength_max: 10.5,
+            inclination_min: None,
+            inclination_max: None,
+        },
+        flow: paper_flow(),
+    }
+}
+
+/// One-sided amplitude of the component of `x` (sampled every `dt` s) at frequency `f`
+/// (Hz): 2/N |Σ (x − mean) e^{−2πi f t}|, exact for a line when the record holds a
+/// whole number of its periods. A direct projection, independent of the library's FFT.
+pub fn amplitude_at(x: &[f64], dt: f64, f: f64) -> f64 {
+    let m = mean(x);
+    let (mut re, mut im) = (0.0, 0.0);
+    for (k, v) in x.iter().enumerate() {
+        let w = 2.0 * std::f64::consts::PI * f * k as f64 * dt;
+        re += (v - m) * w.cos();
+        im -= (v - m) * w.sin();
+    }
+    2.0 * re.hypot(im) / x.len() as f64
+}
