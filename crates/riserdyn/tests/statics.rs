@@ -122,3 +122,25 @@ fn a_run_started_from_statics_in_still_water_stays_put() {
         }
     }
 }
+
+#[test]
+fn bending_changes_the_static_end_tensions_little() {
+    // EJ = 1.208e5 N m² against tensions of 1e5-1e6 N over a 1400 m line: the bending
+    // length sqrt(EJ/T) is under a metre, so the catenary's end tensions barely move.
+    for seabed in [false, true] {
+        let mut case = paper_case();
+        case.seabed = seabed.then(paper_seabed);
+        let sim = Simulation::new(&case).unwrap();
+        let cat = sim.catenary();
+        let s = solve_statics(&case, sim.initial_positions(), StaticsOptions::default()).unwrap();
+        let (top, bottom, h) = end_forces(&case, &s.positions);
+        let rel = |a: f64, b: f64| a / b - 1.0;
+        eprintln!(
+            "seabed {seabed}, with bending: top {:+.3e}, bottom {:+.3e}, H {:+.3e} relative to the catenary",
+            rel(top, cat.top_tension()),
+            rel(bottom, cat.bottom_tension()),
+            rel(h, cat.horizontal_tension())
+        );
+        assert!(rel(top, cat.top_tension()).abs() < 2e-3 && rel(bottom, cat.bottom_tension()).abs() < 2e-3);
+    }
+}
