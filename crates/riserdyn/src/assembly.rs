@@ -14,7 +14,9 @@ use crate::loads::axial::{effective_tension, external_pressure, strain, wall_ten
 use crate::loads::bending::{bending_moment, shear_force, turning_angle};
 use crate::loads::contents::{ContentsState, InternalFlow};
 use crate::loads::damping::{damping_coefficient, damping_tension};
-use crate::loads::morison::{drag_per_length, inertia_per_length, normal_component};
+use crate::loads::morison::{
+    axial_froude_krylov_per_length, drag_per_length, inertia_per_length, normal_component,
+};
 use crate::loads::seabed::{friction, normal_reaction};
 use crate::loads::weight::submerged_weight_per_length;
 use crate::model::{Case, Riser, Seabed};
@@ -341,6 +343,7 @@ impl RiserSystem {
             r.outer_diameter,
         );
         let added_mass_per_length = rho * ca * a_e;
+        let nu = r.poisson_ratio;
         let water = self.environment.at_time(t);
         // The half element `j` of node `i`: drag and inertia on its normal relative
         // velocity and water acceleration, added mass, half the contents.
@@ -348,7 +351,8 @@ impl RiserSystem {
             let half = 0.5 * unstretched[j];
             let tj = tangent[j];
             let drag = drag_per_length(rho, cd, d_e, normal_component(relative, tj));
-            let inertia = inertia_per_length(rho, ca, a_e, normal_component(a_w, tj));
+            let inertia = inertia_per_length(rho, ca, a_e, normal_component(a_w, tj))
+                + axial_froude_krylov_per_length(rho, a_e, nu, a_w, tj);
             *f += (drag + inertia) * half;
             // Added mass on the normal acceleration, B = I − t tᵀ (eq. 7).
             let ma = added_mass_per_length * half;

@@ -141,6 +141,9 @@ fn bending_changes_the_static_end_tensions_little() {
             rel(bottom, cat.bottom_tension()),
             rel(h, cat.horizontal_tension())
         );
-        assert!(rel(top, cat.top_tension()).abs() < 2e-3 && rel(bottom, cat.bottom_tension()).abs() < 2e-3);
+        assert!(
+            rel(top, cat.top_tension()).abs() < 2e-3
+                && rel(bottom, cat.bottom_tension()).abs() < 2e-3
+        );
     }
 }

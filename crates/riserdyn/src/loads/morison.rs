@@ -1,5 +1,7 @@
 //! Morison loads normal to an element: drag and fluid inertia (paper eq. 13 and text;
-//! Morison et al. 1950). The tangential components are neglected, as in the paper.
+//! Morison et al. 1950). Tangential drag is neglected, as in the paper; along the pipe
+//! only the part of the Froude–Krylov force that the effective tension does not carry
+//! ([`axial_froude_krylov_per_length`]).
 
 use crate::vec2::Vec2;
 
@@ -32,9 +34,43 @@ pub fn inertia_per_length(
     water_normal * (water_density * (1.0 + added_mass_coefficient) * outer_area)
 }
 
+/// The axial Froude–Krylov force of the waves' dynamic pressure per unit length that
+/// the effective-tension formulation leaves out, N/m: 2ν ρ_w A_e (a_w·t) t.
+///
+/// The pressure of the water on the pipe's lateral surface is the closed-surface force
+/// (buoyancy and the full Froude–Krylov vector ρ_w A_e a_w) less the pressure on the
+/// cut sections, which the effective tension T_eff = EA ε + (1 − 2ν) p A_e carries
+/// (MODEL-NOTES 2.0). With the hydrostatic p alone in T_eff and only the normal part of
+/// the fluid inertia, what is missing along the pipe is ρ_w A_e a_t − (1 − 2ν) ρ_w A_e a_t
+/// (since ∂p_d/∂s = −ρ_w a_t in linear waves) = 2ν ρ_w A_e a_t. Zero for ν = 0, the
+/// paper's model, which is thus consistent as it stands; for ν = 0.5 this is the whole
+/// axial Froude–Krylov force that MoorDyn and OrcaFlex apply (validation/README.md).
+pub fn axial_froude_krylov_per_length(
+    water_density: f64,
+    outer_area: f64,
+    poisson_ratio: f64,
+    water_acceleration: Vec2,
+    tangent: Vec2,
+) -> Vec2 {
+    tangent * (2.0 * poisson_ratio * water_density * outer_area * water_acceleration.dot(tangent))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn axial_froude_krylov_completes_the_inertia_for_an_incompressible_wall() {
+        // ν = 0.5: normal (C_a = 0) plus axial parts give the full ρ A a.
+        let (t, a) = (Vec2::new(0.6, 0.8), Vec2::new(0.3, -1.1));
+        let total = inertia_per_length(1024.0, 0.0, 0.12, normal_component(a, t))
+            + axial_froude_krylov_per_length(1024.0, 0.12, 0.5, a, t);
+        assert!((total - a * (1024.0 * 0.12)).norm() < 1e-12);
+        assert_eq!(
+            axial_froude_krylov_per_length(1024.0, 0.12, 0.0, a, t),
+            Vec2::ZERO
+        );
+    }
 
     #[test]
     fn drag_is_normal_and_quadratic() {
