@@ -101,8 +101,13 @@ pub fn natural_modes(case: &Case, pos: &[Vec2], count: usize) -> Result<Modes, M
             a[(2 * p + 1, j)] = z1;
         }
     }
-    let eigen = a
-        .self_adjoint_eigen(Side::Lower)
+    // On a thread of its own: after faer's eigensolver had run on a thread, the time
+    // loop on that thread ran four times slower (measured in `riserdyn study paper`,
+    // 37 s against 11 s of CPU; results unchanged). We suspect per-thread CPU state
+    // left by its runtime-dispatched SIMD kernels (dirty upper vector registers); a
+    // scoped thread keeps it away from the caller's.
+    let eigen = std::thread::scope(|s| s.spawn(|| a.self_adjoint_eigen(Side::Lower)).join())
+        .map_err(|_| ModesError::Eigen)?
         .map_err(|_| ModesError::Eigen)?;
     let (values, vectors) = (eigen.S(), eigen.U());
     let count = count.min(m);
