@@ -16,7 +16,7 @@ use crate::integrate::{IntegrationError, Integrator, OdeSystem, Statistics};
 use crate::loads::axial::{external_pressure, strain_for_effective_tension, PressureTerms};
 use crate::loads::contents::InternalFlow;
 use crate::loads::weight::submerged_weight_per_length;
-use crate::model::{Case, Integrator as IntegratorChoice, Start};
+use crate::model::{Case, Contents, Integrator as IntegratorChoice, SlugModel, Start};
 use crate::output::{RecordError, Recorder, Sample};
 use crate::statics::{solve_statics, StaticSolution, StaticsError, StaticsOptions};
 use crate::vec2::Vec2;
@@ -186,6 +186,32 @@ fn pressure_warning(system: &RiserSystem, initial: &[Vec2], l0: f64) -> Option<S
     })
 }
 
+/// A warning when the slug wavelength is shorter than two elements: each element then
+/// integrates the density wave exactly, but the discrete riser sees it sampled once per
+/// element, an aliased pattern of longer wavelength (docs/model.md, "Natural modes").
+/// The paper's own riser (17.5 m elements, 2.44-10.5 m slugs) is such a case.
+fn resolution_warning(case: &Case) -> Option<String> {
+    let Contents::Slug { model, .. } = &case.contents else {
+        return None;
+    };
+    let (key, shortest) = match model {
+        SlugModel::Constant { wavelength } => ("contents.slug_wavelength", *wavelength),
+        SlugModel::Inclination { wavelength_min, .. } => {
+            ("contents.slug_wavelength_min", *wavelength_min)
+        }
+    };
+    let l0 = case.riser.element_length();
+    (shortest < 2.0 * l0).then(|| {
+        let needed = (case.riser.length / (0.5 * shortest)).ceil();
+        format!(
+            "{key} = {shortest} m is shorter than two elements (riser.elements = {} gives {l0:.2} m): \
+             the riser sees the density wave aliased, not resolved; riser.elements >= {needed} \
+             would resolve it",
+            case.riser.elements
+        )
+    })
+}
+
 /// Output times k Δ up to the duration, plus the duration itself when it is not a
 /// multiple of Δ.
 pub fn output_times(duration: f64, interval: f64) -> Vec<f64> {
@@ -262,6 +288,7 @@ impl Simulation {
         let system = RiserSystem::new(case, &initial);
         let warnings = pressure_warning(&system, &initial, r.element_length())
             .into_iter()
+            .chain(resolution_warning(case))
             .collect();
         Ok(Self {
             case: case.clone(),

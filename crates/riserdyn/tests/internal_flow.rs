@@ -281,18 +281,41 @@ fn coriolis_force_is_twice_the_mass_flux_times_the_rotation_rate() {
 }
 
 #[test]
+fn slugs_shorter_than_two_elements_give_a_resolution_warning() {
+    let mut case = paper_case();
+    case.contents = slug(5.12);
+    let warned = |case: &Case| {
+        Simulation::new(case)
+            .unwrap()
+            .warnings()
+            .iter()
+            .any(|w| w.contains("aliased"))
+    };
+    assert!(warned(&case), "5.12 m slugs on 17.5 m elements");
+    case.contents = slug(40.0);
+    assert!(!warned(&case), "40 m slugs on 17.5 m elements are resolved");
+}
+
+#[test]
 fn an_inlet_pressure_below_the_sea_gives_a_warning_naming_the_place() {
     let mut case = paper_case();
     case.contents = slug(5.12);
+    let pressure = |sim: &Simulation| {
+        sim.warnings()
+            .iter()
+            .filter(|w| w.contains("inlet_overpressure"))
+            .cloned()
+            .collect::<Vec<_>>()
+    };
     assert!(
-        Simulation::new(&case).unwrap().warnings().is_empty(),
+        pressure(&Simulation::new(&case).unwrap()).is_empty(),
         "the paper's margin keeps p_i above p_e"
     );
     if let Contents::Slug { flow, .. } = &mut case.contents {
         flow.inlet_overpressure = -3e6;
     }
     let sim = Simulation::new(&case).unwrap();
-    let w = sim.warnings();
+    let w = pressure(&sim);
     assert_eq!(w.len(), 1, "{w:?}");
     assert!(
         w[0].contains("contents.inlet_overpressure = -3000000 Pa") && w[0].contains("element"),
