@@ -22,16 +22,20 @@ pub struct ModalAnalysis {
     pub slug_frequency: Option<f64>,
 }
 
-/// Statics from the catenary, then the lowest `count` modes; the participation ranking
-/// uses every mode of the model (all 2(N − 1)) so that no driven mode is missed.
+/// Statics (the simulation's own when it starts from it, else solved from the
+/// catenary), then the lowest `count` modes; the participation ranking uses every mode
+/// of the model (all 2(N − 1)) so that no driven mode is missed.
 pub fn analyse(sim: &Simulation, count: usize) -> Result<ModalAnalysis, String> {
     let case = sim.case();
-    let statics = solve_statics(
-        case,
-        &sim.catenary().nodes(case.riser.elements),
-        StaticsOptions::default(),
-    )
-    .map_err(|e| e.to_string())?;
+    let statics = match sim.statics() {
+        Some(s) => s.clone(),
+        None => solve_statics(
+            case,
+            &sim.catenary().nodes(case.riser.elements),
+            StaticsOptions::default(),
+        )
+        .map_err(|e| e.to_string())?,
+    };
     let all = natural_modes(case, &statics.positions, usize::MAX).map_err(|e| e.to_string())?;
     let participation = slug_participation(case, &statics.positions, &all);
     let slug_frequency = crate::study::forcing_frequencies(case)
