@@ -330,6 +330,8 @@ fn summary(
         "steps": report.statistics.steps,
         "rejected_steps": report.statistics.rejected_steps,
         "force_evaluations": report.statistics.force_evaluations,
+        "newton_iterations": report.statistics.newton_iterations,
+        "factorizations": report.statistics.factorizations,
         "outputs": report.outputs,
         "end_time_s": report.end_time,
         "time_step_s": report.time_step,

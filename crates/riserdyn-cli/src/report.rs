@@ -385,6 +385,8 @@ fn case_json(c: &CaseOutcome, n: &CaseNumbers) -> Value {
         "steps": s.steps,
         "rejected_steps": s.rejected_steps,
         "force_evaluations": s.force_evaluations,
+        "newton_iterations": s.newton_iterations,
+        "factorizations": s.factorizations,
         "time_step_s": c.report.time_step,
         "end_time_s": c.report.end_time,
         "wall_time_s": c.wall_time,

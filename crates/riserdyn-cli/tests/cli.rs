@@ -111,6 +111,41 @@ fn zero_elements_are_refused() {
 }
 
 #[test]
+fn bad_implicit_integrator_settings_are_refused_with_key_value_and_line() {
+    let integrator = "integrator = \"generalized-alpha\"";
+    for (key, value, expected) in [
+        ("spectral_radius", "1.5", "[0, 1]"),
+        ("spectral_radius", "-0.1", "[0, 1]"),
+        ("time_step", "0", "> 0 (s)"),
+        ("time_step", "-0.01", "> 0 (s)"),
+        ("newton_tolerance", "0", "> 0 (m)"),
+        ("newton_iterations", "0", "[1, 1000]"),
+    ] {
+        let o = check_edited(integrator, &format!("{integrator}\n{key} = {value}"));
+        assert_refused(
+            &o,
+            &[
+                &format!("simulation.{key}"),
+                value,
+                expected,
+                &format!("line {}", line_of(integrator) + 1),
+            ],
+        );
+    }
+    // A key of the implicit integrator with an explicit one, and the reverse.
+    let o = check_edited(integrator, "integrator = \"rk4\"\nspectral_radius = 0.5");
+    assert_refused(
+        &o,
+        &["simulation.spectral_radius", "generalized-alpha", "rk4"],
+    );
+    let o = check_edited(integrator, &format!("{integrator}\ncourant = 0.5"));
+    assert_refused(&o, &["simulation.courant", "generalized-alpha"]);
+    // A negative iteration count is not an integer count at all.
+    let o = check_edited(integrator, &format!("{integrator}\nnewton_iterations = -3"));
+    assert_refused(&o, &["simulation.newton_iterations", "-3"]);
+}
+
+#[test]
 fn non_positive_diameter_is_refused() {
     let o = check_edited("outer_diameter = 0.396", "outer_diameter = 0.0");
     assert_refused(&o, &["riser.outer_diameter", "0", "(m)"]);
@@ -228,6 +263,8 @@ fn a_diverging_run_stops_with_time_and_node_and_keeps_its_results() {
             "--quiet",
             "--set",
             "simulation.duration=20",
+            "--set",
+            "simulation.integrator=rk4",
             "--set",
             "simulation.time_step=0.03",
         ],

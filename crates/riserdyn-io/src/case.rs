@@ -92,6 +92,15 @@ pub mod defaults {
     pub const MAX_STEP: f64 = 0.05;
     /// `simulation.courant` (rk4).
     pub const COURANT: f64 = 0.9;
+    /// `simulation.spectral_radius` (generalized-alpha): damps the modes far above the
+    /// step's resolution by 0.7 per step (3 % left after 10 steps) while keeping the
+    /// resolved ones (bench/implicit_accuracy.py: T2's slug line within 4 % at the
+    /// default step, against 5.4 % with Flexcom's 0.4).
+    pub const SPECTRAL_RADIUS: f64 = 0.7;
+    /// `simulation.newton_tolerance` (generalized-alpha), m.
+    pub const NEWTON_TOLERANCE: f64 = 1e-6;
+    /// `simulation.newton_iterations` (generalized-alpha).
+    pub const NEWTON_ITERATIONS: usize = 20;
     /// `name` when the origin is not a `.toml` file name.
     pub const NAME: &str = "case";
 }
@@ -505,7 +514,7 @@ const KEYS: &[(&str, &str)] = &[
     ),
     (
         "simulation.integrator",
-        "one of \"rk4\", \"dormand-prince\"",
+        "one of \"generalized-alpha\", \"rk4\", \"dormand-prince\"",
     ),
     ("simulation.rtol", "a number in (0, 1) (dormand-prince)"),
     (
@@ -513,7 +522,22 @@ const KEYS: &[(&str, &str)] = &[
         "a number > 0 (m and m/s) (dormand-prince)",
     ),
     ("simulation.max_step", "a number > 0 (s) (dormand-prince)"),
-    ("simulation.time_step", "a number > 0 (s) (rk4)"),
+    (
+        "simulation.time_step",
+        "a number > 0 (s) (generalized-alpha, rk4)",
+    ),
+    (
+        "simulation.spectral_radius",
+        "a number in [0, 1] (generalized-alpha)",
+    ),
+    (
+        "simulation.newton_tolerance",
+        "a number > 0 (m) (generalized-alpha)",
+    ),
+    (
+        "simulation.newton_iterations",
+        "an integer ≥ 1 (generalized-alpha)",
+    ),
     ("simulation.courant", "a number in (0, 1] (rk4)"),
     ("simulation.start", "one of \"static\", \"catenary\""),
 ];
@@ -1207,6 +1231,12 @@ struct RawSimulation {
     #[serde(skip_serializing_if = "Option::is_none")]
     courant: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    spectral_radius: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    newton_tolerance: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    newton_iterations: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     start: Option<RawStart>,
 }
 
@@ -1220,6 +1250,7 @@ enum RawStart {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "kebab-case")]
 enum RawIntegrator {
+    GeneralizedAlpha,
     Rk4,
     DormandPrince,
 }
@@ -1227,6 +1258,7 @@ enum RawIntegrator {
 impl RawIntegrator {
     fn name(self) -> &'static str {
         match self {
+            RawIntegrator::GeneralizedAlpha => "generalized-alpha",
             RawIntegrator::Rk4 => "rk4",
             RawIntegrator::DormandPrince => "dormand-prince",
         }
@@ -1319,29 +1351,43 @@ impl RawCase {
     /// The raw form of a case with every key set (absent optional sections stay absent).
     fn resolved(case: &Case) -> Self {
         let r = &case.riser;
-        let (integrator, rtol, atol, max_step, time_step, courant) =
-            match case.simulation.integrator {
-                Integrator::Rk4 { time_step, courant } => (
-                    RawIntegrator::Rk4,
-                    None,
-                    None,
-                    None,
-                    time_step,
-                    Some(courant),
-                ),
-                Integrator::DormandPrince {
-                    rtol,
-                    atol,
-                    max_step,
-                } => (
-                    RawIntegrator::DormandPrince,
-                    Some(rtol),
-                    Some(atol),
-                    Some(max_step),
-                    None,
-                    None,
-                ),
-            };
+        let mut simulation = RawSimulation {
+            duration: Some(case.simulation.duration),
+            output_interval: Some(case.simulation.output_interval),
+            start: Some(match case.simulation.start {
+                Start::Static => RawStart::Static,
+                Start::Catenary => RawStart::Catenary,
+            }),
+            ..RawSimulation::default()
+        };
+        match case.simulation.integrator {
+            Integrator::GeneralizedAlpha {
+                time_step,
+                spectral_radius,
+                newton_tolerance,
+                newton_iterations,
+            } => {
+                simulation.integrator = Some(RawIntegrator::GeneralizedAlpha);
+                simulation.time_step = time_step;
+                simulation.spectral_radius = Some(spectral_radius);
+                simulation.newton_tolerance = Some(newton_tolerance);
+                simulation.newton_iterations = Some(newton_iterations);
+            }
+            Integrator::Rk4 { time_step, courant } => {
+                simulation.integrator = Some(RawIntegrator::Rk4);
+                simulation.time_step = time_step;
+                simulation.courant = Some(courant);
+            }
+            Integrator::DormandPrince {
+                rtol,
+                atol,
+                max_step,
+            } => {
+                simulation.integrator = Some(RawIntegrator::DormandPrince);
+                (simulation.rtol, simulation.atol, simulation.max_step) =
+                    (Some(rtol), Some(atol), Some(max_step));
+            }
+        }
         Self {
             name: Some(case.name.clone()),
             riser: RawRiser {
@@ -1389,20 +1435,7 @@ impl RawCase {
                 friction_velocity: Some(b.friction_velocity),
             }),
             contents: RawContents::resolved(&case.contents),
-            simulation: RawSimulation {
-                duration: Some(case.simulation.duration),
-                output_interval: Some(case.simulation.output_interval),
-                integrator: Some(integrator),
-                rtol,
-                atol,
-                max_step,
-                time_step,
-                courant,
-                start: Some(match case.simulation.start {
-                    Start::Static => RawStart::Static,
-                    Start::Catenary => RawStart::Catenary,
-                }),
-            },
+            simulation,
         }
     }
 }
@@ -1451,22 +1484,26 @@ impl Conversion {
         })
     }
 
-    /// A key that belongs to the other integrator.
+    /// A key that belongs to other integrators than the one used.
     fn foreign(
         &mut self,
         key: &str,
         value: Option<f64>,
-        owner: RawIntegrator,
+        owners: &[RawIntegrator],
         used: RawIntegrator,
     ) {
         if let Some(v) = value {
+            let owners = owners
+                .iter()
+                .map(|o| format!("\"{}\"", o.name()))
+                .collect::<Vec<_>>()
+                .join(" or ");
             self.problems.push(Problem {
                 key: format!("simulation.{key}"),
                 value: Some(v.to_string()),
                 message: format!(
-                    "applies only to integrator = \"{}\", and this case has integrator = \"{}\"; \
+                    "applies only to integrator = {owners}, and this case has integrator = \"{}\"; \
                      remove it or change simulation.integrator",
-                    owner.name(),
                     used.name()
                 ),
                 location: Location::Unknown,
@@ -1638,21 +1675,43 @@ impl TryFrom<RawCase> for Case {
         });
         let contents = c.contents(raw.contents);
         let s = raw.simulation;
-        let kind = s.integrator.unwrap_or(RawIntegrator::Rk4);
-        let (rk4, dp) = (RawIntegrator::Rk4, RawIntegrator::DormandPrince);
+        let kind = s.integrator.unwrap_or(RawIntegrator::GeneralizedAlpha);
+        let (ga, rk4, dp) = (
+            RawIntegrator::GeneralizedAlpha,
+            RawIntegrator::Rk4,
+            RawIntegrator::DormandPrince,
+        );
+        if kind != ga {
+            c.foreign("spectral_radius", s.spectral_radius, &[ga], kind);
+            c.foreign("newton_tolerance", s.newton_tolerance, &[ga], kind);
+            c.foreign(
+                "newton_iterations",
+                s.newton_iterations.map(|n| n as f64),
+                &[ga],
+                kind,
+            );
+        }
+        if kind != dp {
+            c.foreign("rtol", s.rtol, &[dp], kind);
+            c.foreign("atol", s.atol, &[dp], kind);
+            c.foreign("max_step", s.max_step, &[dp], kind);
+        }
+        if kind != rk4 {
+            c.foreign("courant", s.courant, &[rk4], kind);
+        }
         let integrator = match kind {
-            RawIntegrator::Rk4 => {
-                c.foreign("rtol", s.rtol, dp, kind);
-                c.foreign("atol", s.atol, dp, kind);
-                c.foreign("max_step", s.max_step, dp, kind);
-                Integrator::Rk4 {
-                    time_step: s.time_step,
-                    courant: s.courant.unwrap_or(defaults::COURANT),
-                }
-            }
+            RawIntegrator::GeneralizedAlpha => Integrator::GeneralizedAlpha {
+                time_step: s.time_step,
+                spectral_radius: s.spectral_radius.unwrap_or(defaults::SPECTRAL_RADIUS),
+                newton_tolerance: s.newton_tolerance.unwrap_or(defaults::NEWTON_TOLERANCE),
+                newton_iterations: s.newton_iterations.unwrap_or(defaults::NEWTON_ITERATIONS),
+            },
+            RawIntegrator::Rk4 => Integrator::Rk4 {
+                time_step: s.time_step,
+                courant: s.courant.unwrap_or(defaults::COURANT),
+            },
             RawIntegrator::DormandPrince => {
-                c.foreign("time_step", s.time_step, rk4, kind);
-                c.foreign("courant", s.courant, rk4, kind);
+                c.foreign("time_step", s.time_step, &[ga, rk4], kind);
                 Integrator::DormandPrince {
                     rtol: s.rtol.unwrap_or(defaults::RTOL),
                     atol: s.atol.unwrap_or(defaults::ATOL),
@@ -1837,9 +1896,11 @@ output_interval = 0.1
             simulation: Simulation {
                 duration: 400.0,
                 output_interval: 0.1,
-                integrator: Integrator::Rk4 {
+                integrator: Integrator::GeneralizedAlpha {
                     time_step: None,
-                    courant: 0.9,
+                    spectral_radius: 0.7,
+                    newton_tolerance: 1e-6,
+                    newton_iterations: 20,
                 },
                 start: Start::Static,
             },
@@ -1909,9 +1970,11 @@ output_interval = 0.1
         assert_eq!(c.contents, Contents::None);
         assert_eq!(
             c.simulation.integrator,
-            Integrator::Rk4 {
+            Integrator::GeneralizedAlpha {
                 time_step: None,
-                courant: 0.9
+                spectral_radius: 0.7,
+                newton_tolerance: 1e-6,
+                newton_iterations: 20,
             }
         );
 
@@ -1977,8 +2040,9 @@ output_interval = 0.1
         assert_eq!(r["seabed"]["depth"], 600.0);
         assert_eq!(r["seabed"]["normal_stiffness"], 1e5);
         assert_eq!(r["contents"], serde_json::json!({"model": "none"}));
-        assert_eq!(r["simulation"]["integrator"], "rk4");
-        assert_eq!(r["simulation"]["courant"], 0.9);
+        assert_eq!(r["simulation"]["integrator"], "generalized-alpha");
+        assert_eq!(r["simulation"]["spectral_radius"], 0.7);
+        assert!(r["simulation"].get("courant").is_none());
         assert!(r["simulation"].get("rtol").is_none());
         assert!(r.get("waves").is_none());
         assert!(r.get("current").is_none());
@@ -2073,10 +2137,13 @@ output_interval = 0.1
              profile = [[0, 1]]\n[seabed]\n[waves]\nheight = 1\nperiod = 8\n"
         );
         let mut keys = Vec::new();
-        for integrator in ["rk4", "dormand-prince"] {
+        for integrator in ["generalized-alpha", "rk4", "dormand-prince"] {
             let mut loaded =
                 load(&text, &[&format!("simulation.integrator={integrator}")]).unwrap();
-            if let Integrator::Rk4 { time_step, .. } = &mut loaded.case.simulation.integrator {
+            if let Integrator::Rk4 { time_step, .. }
+            | Integrator::GeneralizedAlpha { time_step, .. } =
+                &mut loaded.case.simulation.integrator
+            {
                 *time_step = Some(0.01);
             }
             let resolved = serde_json::to_value(RawCase::resolved(&loaded.case)).unwrap();
@@ -2201,13 +2268,16 @@ output_interval = 0.1
 
     #[test]
     fn unknown_enum_values_are_refused_with_the_allowed_ones() {
-        let text = edit("integrator = \"rk4\"", "integrator = \"euler\"");
+        let text = edit(
+            "integrator = \"generalized-alpha\"",
+            "integrator = \"euler\"",
+        );
         assert_has(
             &error(&text, &[]).to_string(),
             &[
                 &format!("line {}", line(&text, "integrator")),
                 "simulation.integrator = \"euler\"",
-                "unknown value; expected one of \"rk4\", \"dormand-prince\"",
+                "unknown value; expected one of \"generalized-alpha\", \"rk4\", \"dormand-prince\"",
             ],
         );
         let text = edit("theory = \"deep\"", "theory = \"shallow\"");
@@ -2666,20 +2736,25 @@ output_interval = 0.1
 
     #[test]
     fn key_of_the_other_integrator_is_refused() {
-        let text = edit("# time_step = 0.001", "time_step = 0.001")
-            .replace("# courant = 0.9", "courant = 0.9");
+        let text = edit("# time_step = 0.02", "time_step = 0.02")
+            .replace("# courant = 0.9", "courant = 0.9")
+            .replace("# spectral_radius = 0.7", "spectral_radius = 0.7");
         let e = error(&text, &["simulation.integrator=dormand-prince"]);
         let message = e.to_string();
         assert_has(
             &message,
             &[
                 &format!("line {}", line(&text, "time_step")),
-                "simulation.time_step = 0.001: applies only to integrator = \"rk4\"",
+                "simulation.time_step = 0.02: applies only to integrator = \
+                 \"generalized-alpha\" or \"rk4\"",
                 &format!("line {}", line(&text, "courant")),
                 "simulation.courant = 0.9: applies only to integrator = \"rk4\"",
+                &format!("line {}", line(&text, "spectral_radius")),
+                "simulation.spectral_radius = 0.7: applies only to integrator = \
+                 \"generalized-alpha\"",
             ],
         );
-        assert_eq!(e.problems().len(), 2);
+        assert_eq!(e.problems().len(), 3);
 
         let text = format!("{MINIMAL}rtol = 1e-3\n");
         assert_has(

@@ -222,6 +222,36 @@ impl RiserSystem {
         external_pressure(self.water_density, self.gravity, y) * self.riser.outer_area()
     }
 
+    /// Axial damping coefficient of each element, N s/m.
+    pub fn damping(&self) -> &[f64] {
+        &self.damping
+    }
+
+    /// Each node's share of unstretched length, m.
+    pub fn tributary(&self) -> &[f64] {
+        &self.tributary
+    }
+
+    /// Mean unstretched length of the two elements at each node (0 at the pins), m.
+    pub fn bending_length(&self) -> &[f64] {
+        &self.bending_length
+    }
+
+    /// The seabed, if any.
+    pub fn seabed(&self) -> Option<&Seabed> {
+        self.seabed.as_ref()
+    }
+
+    /// Waves and current.
+    pub fn environment(&self) -> &Environment {
+        &self.environment
+    }
+
+    /// Water density ρ_w (kg/m³) and gravity g (m/s²).
+    pub fn water(&self) -> (f64, f64) {
+        (self.water_density, self.gravity)
+    }
+
     /// Largest decay rate (1/s) of the seabed's velocity-proportional forces on a node
     /// at rest on the seabed: the regularised friction's slope μ R / C_x (R the node's
     /// static normal reaction, its submerged weight with the mean contents) plus the

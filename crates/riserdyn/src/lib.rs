@@ -12,6 +12,7 @@
 #![warn(missing_docs)]
 
 pub mod assembly;
+pub mod banded;
 pub mod catenary;
 pub mod ends;
 pub mod environment;

@@ -241,6 +241,19 @@ impl Contents {
 /// The time integrator and its settings.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Integrator {
+    /// Implicit generalised-α (Chung & Hulbert 1993) with Newton iterations: a step
+    /// that follows the forcing, not the stiffest element.
+    GeneralizedAlpha {
+        /// Time step, s; `None` takes the default that follows the forcing
+        /// (`Simulation::fixed_time_step` in the simulation module).
+        time_step: Option<f64>,
+        /// High-frequency spectral radius ρ∞ in [0, 1] (1: no numerical damping).
+        spectral_radius: f64,
+        /// Newton converges when the largest displacement correction is at most this, m (> 0).
+        newton_tolerance: f64,
+        /// Largest number of Newton iterations per step before the step is halved (≥ 1).
+        newton_iterations: usize,
+    },
     /// Adaptive Dormand–Prince 5(4) with an embedded error estimate.
     DormandPrince {
         /// Relative tolerance (> 0).
@@ -608,6 +621,30 @@ impl Case {
                 );
                 c.positive("simulation.atol", *atol, "m and m/s");
                 c.positive("simulation.max_step", *max_step, "s");
+            }
+            Integrator::GeneralizedAlpha {
+                time_step,
+                spectral_radius,
+                newton_tolerance,
+                newton_iterations,
+            } => {
+                if let Some(dt) = time_step {
+                    c.positive("simulation.time_step", *dt, "s");
+                }
+                c.finite(
+                    "simulation.spectral_radius",
+                    *spectral_radius,
+                    |v| (0.0..=1.0).contains(&v),
+                    "a number in [0, 1]",
+                );
+                c.positive("simulation.newton_tolerance", *newton_tolerance, "m");
+                if !(1..=1000).contains(newton_iterations) {
+                    c.fail(
+                        "simulation.newton_iterations",
+                        newton_iterations,
+                        "an integer in [1, 1000]",
+                    );
+                }
             }
             Integrator::Rk4 { time_step, courant } => {
                 if let Some(dt) = time_step {

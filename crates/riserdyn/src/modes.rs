@@ -55,7 +55,7 @@ pub fn natural_modes(case: &Case, pos: &[Vec2], count: usize) -> Result<Modes, M
     let case = static_case(case);
     let system = RiserSystem::new(&case, pos);
     let n = system.elements();
-    let full = tangent_stiffness(&system, &case, pos, 0.0);
+    let full = tangent_stiffness(&system, pos, 0.0);
     let dofs = free_dofs(n);
     let k = full.restrict(&dofs);
     let m = dofs.len();

@@ -8,9 +8,11 @@
 //! prescribed paths; each node obeys M_i a_i = F_i with its 2×2 mass matrix (eq. 9).
 
 use crate::assembly::{RiserSystem, Workspace};
+use crate::banded::BandMatrix;
 use crate::catenary::{Catenary, CatenaryError, CatenaryProblem};
 use crate::ends::{PinPath, PinState};
 use crate::integrate::dormand_prince::DormandPrince;
+use crate::integrate::generalized_alpha::{self, GeneralizedAlpha, MechanicalSystem};
 use crate::integrate::rk4::{stable_step, Rk4, REAL_AXIS_LIMIT};
 use crate::integrate::{IntegrationError, Integrator, OdeSystem, Statistics};
 use crate::loads::axial::{external_pressure, strain_for_effective_tension, PressureTerms};
@@ -19,6 +21,7 @@ use crate::loads::weight::submerged_weight_per_length;
 use crate::model::{Case, Contents, Integrator as IntegratorChoice, SlugModel, Start};
 use crate::output::{RecordError, Recorder, Sample};
 use crate::statics::{solve_statics, StaticSolution, StaticsError, StaticsOptions};
+use crate::stiffness::{add_tangent, BlockSink, FreeNodes, TangentWeights, FREE_NODE_BANDWIDTH};
 use crate::vec2::Vec2;
 
 /// Why a simulation could not start or did not finish.
@@ -74,6 +77,37 @@ pub struct RunFailure {
     pub report: RunReport,
 }
 
+/// The integrator of a run: explicit on the first-order form, or implicit on the
+/// second-order form.
+enum Stepper {
+    Explicit(Box<dyn Integrator>),
+    Implicit(Box<GeneralizedAlpha>),
+}
+
+impl Stepper {
+    fn advance_to(&mut self, ode: &mut RiserOde<'_>, t: f64) -> Result<(), IntegrationError> {
+        match self {
+            Stepper::Explicit(i) => i.advance_to(ode, t),
+            Stepper::Implicit(i) => i.advance_to(ode, t),
+        }
+    }
+
+    /// The state at the last output time, [x, v].
+    fn state(&self) -> &[f64] {
+        match self {
+            Stepper::Explicit(i) => i.state(),
+            Stepper::Implicit(i) => i.state(),
+        }
+    }
+
+    fn statistics(&self) -> Statistics {
+        match self {
+            Stepper::Explicit(i) => i.statistics(),
+            Stepper::Implicit(i) => i.statistics(),
+        }
+    }
+}
+
 /// A case ready to run: discretised riser, pins and initial shape.
 #[derive(Clone, Debug)]
 pub struct Simulation {
@@ -95,16 +129,24 @@ struct RiserOde<'a> {
     pos: Vec<Vec2>,
     vel: Vec<Vec2>,
     pin_states: [PinState; 2],
+    /// Time of the last evaluation, s.
+    time: f64,
     /// Per-element contents fields for output: p_i (Pa), ρ (kg/m³), U (m/s).
     contents_fields: [Vec<f64>; 3],
 }
 
 impl RiserOde<'_> {
-    /// Sets node positions and velocities from the state and the pins' paths, and
-    /// evaluates all loads.
+    /// Sets node positions and velocities from the state y = [x, v] and the pins'
+    /// paths, and evaluates all loads.
     fn evaluate(&mut self, t: f64, y: &[f64]) {
+        let (x, v) = y.split_at(y.len() / 2);
+        self.evaluate_at(t, x, v);
+    }
+
+    /// Sets node positions and velocities from the free nodes' displacements `x` (m)
+    /// and velocities `v` (m/s) and the pins' paths, and evaluates all loads.
+    fn evaluate_at(&mut self, t: f64, x: &[f64], v: &[f64]) {
         let n = self.system.elements();
-        let half = 2 * (n - 1);
         self.pin_states = [self.pins[0].at(t), self.pins[1].at(t)];
         self.pos[0] = self.pin_states[0].position;
         self.vel[0] = self.pin_states[0].velocity;
@@ -112,8 +154,8 @@ impl RiserOde<'_> {
         self.vel[n] = self.pin_states[1].velocity;
         for i in 1..n {
             let k = 2 * (i - 1);
-            self.pos[i] = self.initial[i] + Vec2::new(y[k], y[k + 1]);
-            self.vel[i] = Vec2::new(y[half + k], y[half + k + 1]);
+            self.pos[i] = self.initial[i] + Vec2::new(x[k], x[k + 1]);
+            self.vel[i] = Vec2::new(v[k], v[k + 1]);
         }
         self.system.evaluate(t, &self.pos, &self.vel, &mut self.ws);
     }
@@ -166,6 +208,64 @@ impl OdeSystem for RiserOde<'_> {
     }
 }
 
+impl MechanicalSystem for RiserOde<'_> {
+    fn dofs(&self) -> usize {
+        2 * (self.system.elements() - 1)
+    }
+
+    fn bandwidth(&self) -> (usize, usize) {
+        (FREE_NODE_BANDWIDTH, FREE_NODE_BANDWIDTH)
+    }
+
+    fn evaluate(&mut self, t: f64, x: &[f64], v: &[f64]) {
+        self.time = t;
+        self.evaluate_at(t, x, v);
+    }
+
+    fn residual(&self, a: &[f64], r: &mut [f64]) {
+        for i in 1..self.system.elements() {
+            let k = 2 * (i - 1);
+            let res = self.ws.mass[i].mul(Vec2::new(a[k], a[k + 1])) - self.ws.force[i];
+            (r[k], r[k + 1]) = (res.x, res.y);
+        }
+    }
+
+    fn acceleration(&self, a: &mut [f64]) {
+        for i in 1..self.system.elements() {
+            let k = 2 * (i - 1);
+            let acc = self.ws.mass[i].solve(self.ws.force[i]);
+            (a[k], a[k + 1]) = (acc.x, acc.y);
+        }
+    }
+
+    fn newton_matrix(&mut self, mass: f64, damping: f64, stiffness: f64, out: &mut BandMatrix) {
+        out.clear();
+        let n = self.system.elements();
+        let mut sink = FreeNodes {
+            matrix: out,
+            elements: n,
+        };
+        for i in 1..n {
+            let m = self.ws.mass[i];
+            sink.add_block(
+                i,
+                i,
+                [[mass * m.xx, mass * m.xy], [mass * m.xy, mass * m.yy]],
+            );
+        }
+        let weights = TangentWeights { stiffness, damping };
+        add_tangent(
+            self.system,
+            self.time,
+            &self.pos,
+            &self.vel,
+            &self.ws,
+            weights,
+            &mut sink,
+        );
+    }
+}
+
 /// A warning when the internal pressure falls below the external one somewhere on the
 /// initial shape during a slug period. A warning, not an error: a pipe may run below the
 /// external pressure (collapse is a design check, not a limit of the model); the paper
@@ -209,6 +309,55 @@ fn resolution_warning(case: &Case) -> Option<String> {
              would resolve it",
             case.riser.elements
         )
+    })
+}
+
+/// The shortest period of what drives the riser, s: the wave period, the pins' motion
+/// periods and the slug period (the shortest slug wavelength over the mixture velocity;
+/// none for a still flow). None when nothing varies in time.
+pub fn shortest_forcing_period(case: &Case) -> Option<f64> {
+    let waves = case
+        .waves
+        .as_ref()
+        .filter(|w| w.height > 0.0)
+        .map(|w| w.period);
+    let motions = [&case.ends.bottom_motion, &case.ends.top_motion]
+        .into_iter()
+        .flatten()
+        .map(|m| m.period);
+    let slug = match &case.contents {
+        Contents::Slug { model, flow, .. } if flow.velocity > 0.0 => Some(
+            match model {
+                SlugModel::Constant { wavelength } => *wavelength,
+                SlugModel::Inclination { wavelength_min, .. } => *wavelength_min,
+            } / flow.velocity,
+        ),
+        _ => None,
+    };
+    waves
+        .into_iter()
+        .chain(motions)
+        .chain(slug)
+        .reduce(f64::min)
+}
+
+/// Steps per shortest forcing period of the implicit integrator's default step: the
+/// generalised-α method's frequency error, about (ω h)²/12, is then 0.2 %, which keeps
+/// the response to a forcing near a lightly damped mode (the paper's slug lines lie
+/// between its riser's axial modes) within a few percent (bench/implicit_accuracy.py).
+pub const STEPS_PER_FORCING_PERIOD: f64 = 40.0;
+
+/// Longest default step of the implicit integrator, s: the drag's harmonics of a wave
+/// drive the riser's lowest axial modes (0.5-0.6 Hz for the paper's riser), which
+/// 0.05 s resolves with 30 steps per period.
+pub const MAX_DEFAULT_IMPLICIT_STEP: f64 = 0.05;
+
+/// The implicit integrator's default step, s: a [`STEPS_PER_FORCING_PERIOD`]th of the
+/// shortest forcing period ([`shortest_forcing_period`]), at most
+/// [`MAX_DEFAULT_IMPLICIT_STEP`].
+pub fn default_implicit_step(case: &Case) -> f64 {
+    shortest_forcing_period(case).map_or(MAX_DEFAULT_IMPLICIT_STEP, |p| {
+        (p / STEPS_PER_FORCING_PERIOD).min(MAX_DEFAULT_IMPLICIT_STEP)
     })
 }
 
@@ -392,6 +541,9 @@ impl Simulation {
                 };
                 courant * oscillatory.min(decay)
             })),
+            IntegratorChoice::GeneralizedAlpha { time_step, .. } => {
+                Some(time_step.unwrap_or_else(|| default_implicit_step(&self.case)))
+            }
             IntegratorChoice::DormandPrince { .. } => None,
         }
     }
@@ -408,28 +560,40 @@ impl Simulation {
             pos: vec![Vec2::ZERO; n + 1],
             vel: vec![Vec2::ZERO; n + 1],
             pin_states: [PinState::default(); 2],
+            time: 0.0,
             contents_fields: std::array::from_fn(|_| vec![0.0; n]),
         };
         let y0 = vec![0.0; ode.dim()];
         let time_step = self.fixed_time_step();
-        let mut integrator: Box<dyn Integrator> = match self.case.simulation.integrator {
-            IntegratorChoice::DormandPrince {
-                rtol,
-                atol,
-                max_step,
+        let mut integrator: Stepper = match self.case.simulation.integrator {
+            IntegratorChoice::GeneralizedAlpha {
+                spectral_radius,
+                newton_tolerance,
+                newton_iterations,
+                ..
             } => {
-                let first = (0.1 / self.system.max_frequency_bound()).min(max_step);
-                Box::new(DormandPrince::new(0.0, y0, rtol, atol, max_step, first))
+                let settings = generalized_alpha::Settings {
+                    step: time_step.expect("generalized-alpha step"),
+                    spectral_radius,
+                    tolerance: newton_tolerance,
+                    max_iterations: newton_iterations,
+                };
+                let half = y0.len() / 2;
+                Stepper::Implicit(Box::new(GeneralizedAlpha::new(
+                    &ode,
+                    0.0,
+                    y0[..half].to_vec(),
+                    y0[half..].to_vec(),
+                    settings,
+                )))
             }
-            IntegratorChoice::Rk4 { .. } => {
-                Box::new(Rk4::new(0.0, y0, time_step.expect("rk4 step")))
-            }
+            _ => Stepper::Explicit(self.explicit_integrator(y0, time_step)),
         };
         let mut report = RunReport {
             time_step,
             ..RunReport::default()
         };
-        let fail = |error, report: &RunReport, integrator: &dyn Integrator| RunFailure {
+        let fail = |error, report: &RunReport, integrator: &Stepper| RunFailure {
             error,
             report: RunReport {
                 statistics: integrator.statistics(),
@@ -439,24 +603,36 @@ impl Simulation {
         for t in self.output_times() {
             if let Err(e) = integrator.advance_to(&mut ode, t) {
                 let error = self.diverged(&e);
-                return Err(fail(error, &report, integrator.as_ref()));
+                return Err(fail(error, &report, &integrator));
             }
             ode.evaluate(t, integrator.state());
             if let Err(e) = recorder.record(&ode.sample(t)) {
-                return Err(fail(
-                    SimulationError::Recorder(e),
-                    &report,
-                    integrator.as_ref(),
-                ));
+                return Err(fail(SimulationError::Recorder(e), &report, &integrator));
             }
             report.outputs += 1;
             report.end_time = t;
             if let Some(error) = self.runaway(&ode, t) {
-                return Err(fail(error, &report, integrator.as_ref()));
+                return Err(fail(error, &report, &integrator));
             }
         }
         report.statistics = integrator.statistics();
         Ok(report)
+    }
+
+    /// The explicit integrator of the case, from the zero state `y0`, with the fixed
+    /// step `time_step` (RK4).
+    fn explicit_integrator(&self, y0: Vec<f64>, time_step: Option<f64>) -> Box<dyn Integrator> {
+        match self.case.simulation.integrator {
+            IntegratorChoice::DormandPrince {
+                rtol,
+                atol,
+                max_step,
+            } => {
+                let first = (0.1 / self.system.max_frequency_bound()).min(max_step);
+                Box::new(DormandPrince::new(0.0, y0, rtol, atol, max_step, first))
+            }
+            _ => Box::new(Rk4::new(0.0, y0, time_step.expect("rk4 step"))),
+        }
     }
 
     fn diverged(&self, e: &IntegrationError) -> SimulationError {

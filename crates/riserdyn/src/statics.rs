@@ -120,7 +120,7 @@ pub fn solve_statics(
                 step_cuts,
             });
         }
-        let k = tangent_stiffness(&system, &case, &pos, 0.0).restrict(&dofs);
+        let k = tangent_stiffness(&system, &pos, 0.0).restrict(&dofs);
         let m = dofs.len();
         let a = Mat::from_fn(m, m, |i, j| k.get(i, j));
         let rhs = Mat::from_fn(m, 1, |i, _| f[i]);

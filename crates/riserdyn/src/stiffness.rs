@@ -1,27 +1,23 @@
-//! The tangent stiffness K = −∂F/∂x of the discrete riser at rest, analytic, for statics
-//! (Newton–Raphson) and modal analysis. x holds the N + 1 node positions, (x, y)
-//! interleaved; F the nodal forces of [`RiserSystem::evaluate`] at zero velocity.
+//! The tangent of the discrete riser's nodal forces, analytic: the stiffness
+//! K = −∂F/∂x (statics' Newton–Raphson, modal analysis, the implicit integrator's
+//! Newton matrix) and the damping C = −∂F/∂v (the implicit integrator). x holds the
+//! N + 1 node positions, (x, y) interleaved; F the nodal forces of
+//! [`RiserSystem::evaluate`]. Each term's tangent sits beside its force in
+//! [`crate::loads`]; this module assembles them ([`add_tangent`]) into a dense matrix
+//! or any other [`BlockSink`].
 //!
-//! Terms:
-//! * **Axial**, per element: (∂N/∂L) t tᵀ + (N/L)(I − t tᵀ) between its two nodes, with
-//!   ∂N/∂L = EA/L0 and N the effective tension (the second part is the geometric
-//!   stiffness of the tension); plus the change of N with the midpoint's elevation
-//!   through the pressures, ∂N/∂y_mid = (1 − 2ν)(−ρ_w g A_e + ρ_m g A_i) (MODEL-NOTES 2.0;
-//!   zero for ν = 0.5). This last part makes K slightly non-symmetric.
-//! * **Bending**: the forces are the exact gradient of E = Σ_m ½ (EJ / l_m) φ_m²
-//!   (loads/bending.rs), so K_b = Σ_m (EJ / l_m)(∇φ_m ∇φ_mᵀ + φ_m ∇²φ_m), with φ_m the
-//!   difference of the element angles α and, for an element d = r_b − r_a of length L,
-//!   ∂α/∂d = n / L and ∂²α/∂d² = −(n tᵀ + t nᵀ) / L².
-//! * **Seabed**: k_s D_e l on the vertical of a node below the seabed.
-//! * Weight (constant) adds nothing. Left out, so that a Newton iteration built on this
-//!   K is a modified Newton for them: the drag of a steady current (it turns with the
-//!   element), the dependence of the internal friction loss on the stretched length of
-//!   the elements below (39 N per metre of stretch against EA/L0 = 2.9e7 N/m), and seabed
-//!   friction (zero at rest).
+//! The change of the effective tension with the elevation through the pressures,
+//! ∂N/∂y_mid = (1 − 2ν)(−ρ_w g A_e + ρ_m g A_i) (docs/model.md "Tension"; zero for
+//! ν = 0.5), makes K slightly non-symmetric. Weight (constant) adds nothing.
 
 use crate::assembly::{RiserSystem, Workspace};
-use crate::model::Case;
-use crate::vec2::Vec2;
+use crate::banded::BandMatrix;
+use crate::loads::axial::axial_tangent;
+use crate::loads::bending::bending_tangent;
+use crate::loads::damping::{damping_tangent, damping_tension};
+use crate::loads::morison::drag_tangent;
+use crate::loads::seabed::{friction_tangent, normal_reaction, normal_reaction_tangent};
+use crate::vec2::{plus, scale, Mat2, Vec2};
 
 /// A dense square matrix, row-major.
 #[derive(Clone, Debug, PartialEq)]
@@ -51,7 +47,7 @@ impl Dense {
     }
 
     /// Adds the 2×2 block `b` (rows of node `p`, columns of node `q`).
-    fn add_block(&mut self, p: usize, q: usize, b: [[f64; 2]; 2]) {
+    fn add_block(&mut self, p: usize, q: usize, b: Mat2) {
         for (r, row) in b.iter().enumerate() {
             for (c, v) in row.iter().enumerate() {
                 self.add(2 * p + r, 2 * q + c, *v);
@@ -83,103 +79,209 @@ impl Dense {
     }
 }
 
-fn outer(a: Vec2, b: Vec2) -> [[f64; 2]; 2] {
-    [[a.x * b.x, a.x * b.y], [a.y * b.x, a.y * b.y]]
+/// Receives 2×2 blocks of a matrix over the nodes (row block of node `p`, column block
+/// of node `q`, 0 = lower pin): a dense matrix, or the band matrix of the free nodes.
+pub trait BlockSink {
+    /// Adds `b` to the block (p, q).
+    fn add_block(&mut self, p: usize, q: usize, b: Mat2);
 }
 
-fn scale(m: [[f64; 2]; 2], s: f64) -> [[f64; 2]; 2] {
-    [[m[0][0] * s, m[0][1] * s], [m[1][0] * s, m[1][1] * s]]
+impl BlockSink for Dense {
+    fn add_block(&mut self, p: usize, q: usize, b: Mat2) {
+        Dense::add_block(self, p, q, b);
+    }
 }
 
-fn plus(a: [[f64; 2]; 2], b: [[f64; 2]; 2]) -> [[f64; 2]; 2] {
-    [
-        [a[0][0] + b[0][0], a[0][1] + b[0][1]],
-        [a[1][0] + b[1][0], a[1][1] + b[1][1]],
-    ]
+/// The free nodes' part of a matrix over the nodes, as a band matrix: node i (1 ≤ i ≤ N − 1)
+/// holds rows and columns 2 (i − 1) and 2 (i − 1) + 1; blocks of the pins are dropped.
+/// A node couples to the nodes up to two away (bending), so the band has
+/// [`FREE_NODE_BANDWIDTH`] sub- and super-diagonals.
+pub struct FreeNodes<'a> {
+    /// The band matrix, of order 2 (N − 1).
+    pub matrix: &'a mut BandMatrix,
+    /// Number of elements N.
+    pub elements: usize,
+}
+
+/// Sub- and super-diagonals of the free nodes' band matrix: (x, y) of a node couple to
+/// those of the nodes up to two away, 2 · 2 + 1 = 5 entries off the diagonal.
+pub const FREE_NODE_BANDWIDTH: usize = 5;
+
+impl BlockSink for FreeNodes<'_> {
+    fn add_block(&mut self, p: usize, q: usize, b: Mat2) {
+        let n = self.elements;
+        if p == 0 || q == 0 || p >= n || q >= n {
+            return;
+        }
+        for (r, row) in b.iter().enumerate() {
+            for (c, v) in row.iter().enumerate() {
+                self.matrix.add(2 * (p - 1) + r, 2 * (q - 1) + c, *v);
+            }
+        }
+    }
 }
 
 /// Adds `b` at the 2×2 blocks (a, a), (b, b) and −`b` at (a, b), (b, a): the pattern of
 /// a two-node element whose forces depend on r_b − r_a.
-fn add_pair(k: &mut Dense, a: usize, b: usize, m: [[f64; 2]; 2]) {
+fn add_pair(k: &mut dyn BlockSink, a: usize, b: usize, m: Mat2) {
     k.add_block(a, a, m);
     k.add_block(b, b, m);
     k.add_block(a, b, scale(m, -1.0));
     k.add_block(b, a, scale(m, -1.0));
 }
 
-/// The tangent stiffness (N/m) of every node, free or pinned, of `system` (built from
-/// `case`) at rest in the configuration `pos` (m), evaluated at time `t` (s).
-pub fn tangent_stiffness(system: &RiserSystem, case: &Case, pos: &[Vec2], t: f64) -> Dense {
+/// The weights of the two parts of a tangent: the sink receives
+/// `stiffness` K + `damping` C, with K = −∂F/∂x (N/m) and C = −∂F/∂v (N s/m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TangentWeights {
+    /// Weight of K.
+    pub stiffness: f64,
+    /// Weight of C (0: C is not assembled).
+    pub damping: f64,
+}
+
+/// Adds `weights.stiffness` K + `weights.damping` C of `system` at time `t` (s) in the
+/// state `pos` (m), `vel` (m/s) to `sink`, all N + 1 nodes; `ws` must hold
+/// [`RiserSystem::evaluate`] at that state. Each term is the tangent of its load
+/// function in [`crate::loads`]:
+/// * axial ([`axial_tangent`]) on the element's full axial force, effective tension
+///   plus damping tension, and the change of the effective tension with the midpoint's
+///   elevation through the pressures;
+/// * bending ([`bending_tangent`]);
+/// * seabed normal reaction and friction ([`normal_reaction_tangent`],
+///   [`friction_tangent`]);
+/// * damping: axial structural damping ([`damping_tangent`]), normal drag on each
+///   half element ([`drag_tangent`]), seabed dashpot and friction.
+///
+/// Left out (a Newton iteration built on this tangent is a modified Newton for them):
+/// the change of the mass matrix and of the Morison inertia with the element
+/// directions, of the drag with the element direction, of the damping force with the
+/// element direction, the Coriolis force, and the dependence of the internal friction
+/// loss and of slug model 2's wavelength on the geometry.
+pub fn add_tangent(
+    system: &RiserSystem,
+    t: f64,
+    pos: &[Vec2],
+    vel: &[Vec2],
+    ws: &Workspace,
+    weights: TangentWeights,
+    sink: &mut dyn BlockSink,
+) {
     let n = system.elements();
     let r = system.riser();
-    let mut ws = Workspace::new(n);
-    system.evaluate(t, pos, &vec![Vec2::ZERO; n + 1], &mut ws);
-    let mut k = Dense::zeros(2 * (n + 1));
     let l0 = system.unstretched();
-    let (rho_w, g) = (case.sea.density, case.sea.gravity);
+    let damping = system.damping();
+    let (rho_w, g) = system.water();
+    let (kw, cw) = (weights.stiffness, weights.damping);
     let rho_m = system.flow().map_or(0.0, |f| f.mean_density());
+    // ∂N/∂y_mid through the pressures (docs/model.md "Tension"; zero for ν = 0.5).
     let dn_dy =
         (1.0 - 2.0 * r.poisson_ratio) * (-rho_w * g * r.outer_area() + rho_m * g * r.inner_area());
-    for (j, &unstretched) in l0.iter().enumerate() {
-        let (tj, len, tension) = (ws.tangent[j], ws.length[j], ws.tension_effective[j]);
-        let identity = [[1.0, 0.0], [0.0, 1.0]];
-        let ttt = outer(tj, tj);
-        let geometric = scale(plus(identity, scale(ttt, -1.0)), tension / len);
-        add_pair(
-            &mut k,
-            j,
-            j + 1,
-            plus(scale(ttt, r.axial_stiffness / unstretched), geometric),
-        );
-        // N t on node j and −N t on node j + 1, N depending on y_mid = (y_j + y_{j+1})/2:
-        // −∂F/∂y of node j is −t ∂N/∂y / 2 in column y_j and y_{j+1}; node j+1 the opposite.
-        for (node, sign) in [(j, -1.0), (j + 1, 1.0)] {
-            for col in [j, j + 1] {
-                k.add(2 * node, 2 * col + 1, sign * 0.5 * dn_dy * tj.x);
-                k.add(2 * node + 1, 2 * col + 1, sign * 0.5 * dn_dy * tj.y);
-            }
+    for j in 0..n {
+        let (tj, len) = (ws.tangent[j], ws.length[j]);
+        let rate = (vel[j + 1] - vel[j]).dot(tj);
+        let force = ws.tension_effective[j] + damping_tension(damping[j], rate);
+        let mut block = scale(axial_tangent(r.axial_stiffness, l0[j], force, len, tj), kw);
+        if cw != 0.0 {
+            block = plus(block, scale(damping_tangent(damping[j], tj), cw));
         }
-    }
-    if r.bending_stiffness > 0.0 {
-        // ∇α_j: −n/L on node j, +n/L on node j+1; ∇²α_j = H on (j+1, j+1), (j, j), −H off.
-        let grad = |j: usize| ws.tangent[j].perp() * (1.0 / ws.length[j]);
-        let hess = |j: usize| {
-            let (t, nn) = (ws.tangent[j], ws.tangent[j].perp());
-            scale(
-                plus(outer(nn, t), outer(t, nn)),
-                -1.0 / (ws.length[j] * ws.length[j]),
-            )
-        };
-        for m in 1..n {
-            let lm = 0.5 * (l0[m - 1] + l0[m]);
-            let c = r.bending_stiffness / lm;
-            let phi = ws.moment[m] / c;
-            // φ_m = α_m − α_{m−1}: gradient on nodes m−1, m, m+1.
-            let (ga, gb) = (grad(m - 1), grad(m));
-            let nodes = [m - 1, m, m + 1];
-            let g = [ga, -ga - gb, gb];
-            for (p, gp) in nodes.iter().zip(&g) {
-                for (q, gq) in nodes.iter().zip(&g) {
-                    k.add_block(*p, *q, scale(outer(*gp, *gq), c));
+        add_pair(sink, j, j + 1, block);
+        // N t on node j and −N t on node j + 1, N depending on y_mid = (y_j + y_{j+1})/2:
+        // −∂F/∂y of node j is −t ∂N/∂y / 2 in columns y_j and y_{j+1}; node j+1 the opposite.
+        if dn_dy != 0.0 {
+            let c = 0.5 * dn_dy * kw;
+            let column = [[0.0, -c * tj.x], [0.0, -c * tj.y]];
+            for (node, sign) in [(j, 1.0), (j + 1, -1.0)] {
+                for col in [j, j + 1] {
+                    sink.add_block(node, col, scale(column, sign));
                 }
             }
-            add_pair(&mut k, m, m + 1, scale(hess(m), c * phi));
-            add_pair(&mut k, m - 1, m, scale(hess(m - 1), -c * phi));
         }
     }
-    if let Some(b) = &case.seabed {
-        for i in 0..=n {
-            if pos[i].y < -b.depth {
-                let tributary =
-                    0.5 * (if i > 0 { l0[i - 1] } else { 0.0 } + if i < n { l0[i] } else { 0.0 });
-                k.add(
-                    2 * i + 1,
-                    2 * i + 1,
-                    b.normal_stiffness * r.outer_diameter * tributary,
-                );
+    if r.bending_stiffness > 0.0 && kw != 0.0 {
+        let lb = system.bending_length();
+        for (m, &l) in lb.iter().enumerate().take(n).skip(1) {
+            let c = r.bending_stiffness / l;
+            let phi = ws.moment[m] / c;
+            let k = bending_tangent(
+                c,
+                phi,
+                (ws.tangent[m - 1], ws.length[m - 1]),
+                (ws.tangent[m], ws.length[m]),
+            );
+            for (p, row) in k.iter().enumerate() {
+                for (q, b) in row.iter().enumerate() {
+                    sink.add_block(m - 1 + p, m - 1 + q, scale(*b, kw));
+                }
             }
         }
     }
+    if cw != 0.0 && r.drag_coefficient > 0.0 {
+        let water = system.environment().at_time(t);
+        for i in 0..=n {
+            let (u_w, _) = water.kinematics(pos[i]);
+            let relative = u_w - vel[i];
+            let mut c = [[0.0; 2]; 2];
+            for j in [i.wrapping_sub(1), i] {
+                if j < n {
+                    let per_length = drag_tangent(
+                        rho_w,
+                        r.drag_coefficient,
+                        r.outer_diameter,
+                        relative,
+                        ws.tangent[j],
+                    );
+                    c = plus(c, scale(per_length, 0.5 * l0[j]));
+                }
+            }
+            sink.add_block(i, i, scale(c, cw));
+        }
+    }
+    if let Some(b) = system.seabed() {
+        let tributary = system.tributary();
+        for i in 0..=n {
+            let penetration = -b.depth - pos[i].y;
+            let args = (
+                b.normal_stiffness,
+                b.normal_damping,
+                r.outer_diameter,
+                tributary[i],
+                penetration,
+                vel[i].y,
+            );
+            let (k_r, c_r) =
+                normal_reaction_tangent(args.0, args.1, args.2, args.3, args.4, args.5);
+            if k_r == 0.0 && c_r == 0.0 {
+                continue;
+            }
+            let normal = normal_reaction(args.0, args.1, args.2, args.3, args.4, args.5);
+            let (k_xy, c_xx, c_xy) = friction_tangent(
+                b.friction_coefficient,
+                normal,
+                (k_r, c_r),
+                vel[i].x,
+                b.friction_velocity,
+            );
+            let k = [[0.0, k_xy], [0.0, k_r]];
+            let c = [[c_xx, c_xy], [0.0, c_r]];
+            sink.add_block(i, i, plus(scale(k, kw), scale(c, cw)));
+        }
+    }
+}
+
+/// The tangent stiffness (N/m) of every node, free or pinned, of `system` at rest in
+/// the configuration `pos` (m), evaluated at time `t` (s).
+pub fn tangent_stiffness(system: &RiserSystem, pos: &[Vec2], t: f64) -> Dense {
+    let n = system.elements();
+    let mut ws = Workspace::new(n);
+    let rest = vec![Vec2::ZERO; n + 1];
+    system.evaluate(t, pos, &rest, &mut ws);
+    let mut k = Dense::zeros(2 * (n + 1));
+    let weights = TangentWeights {
+        stiffness: 1.0,
+        damping: 0.0,
+    };
+    add_tangent(system, t, pos, &rest, &ws, weights, &mut k);
     k
 }
 

@@ -98,3 +98,33 @@ impl SubAssign for Vec2 {
         self.y -= o.y;
     }
 }
+
+/// A 2×2 matrix, row-major `[[xx, xy], [yx, yy]]` (a nodal block of a stiffness or
+/// damping matrix).
+pub type Mat2 = [[f64; 2]; 2];
+
+/// The 2×2 identity.
+pub const IDENTITY: Mat2 = [[1.0, 0.0], [0.0, 1.0]];
+
+/// Outer product a bᵀ.
+pub fn outer(a: Vec2, b: Vec2) -> Mat2 {
+    [[a.x * b.x, a.x * b.y], [a.y * b.x, a.y * b.y]]
+}
+
+/// s m.
+pub fn scale(m: Mat2, s: f64) -> Mat2 {
+    [[m[0][0] * s, m[0][1] * s], [m[1][0] * s, m[1][1] * s]]
+}
+
+/// a + b.
+pub fn plus(a: Mat2, b: Mat2) -> Mat2 {
+    [
+        [a[0][0] + b[0][0], a[0][1] + b[0][1]],
+        [a[1][0] + b[1][0], a[1][1] + b[1][1]],
+    ]
+}
+
+/// The projection I − t tᵀ onto the normal of unit vector `t`.
+pub fn normal_projection(t: Vec2) -> Mat2 {
+    plus(IDENTITY, scale(outer(t, t), -1.0))
+}

@@ -33,7 +33,7 @@ fn analytic_tangent_matches_finite_differences() {
             p.y += 0.3 * (i as f64).sin();
             p.x += 0.2 * (i as f64 * 0.7).cos();
         }
-        let k = tangent_stiffness(system, &c, &pos, 0.0);
+        let k = tangent_stiffness(system, &pos, 0.0);
         let mut ws = Workspace::new(12);
         let zero = vec![Vec2::ZERO; 13];
         let (mut worst, mut size): (f64, f64) = (0.0, 0.0);

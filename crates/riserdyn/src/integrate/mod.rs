@@ -4,6 +4,9 @@
 //!   embedded error estimate and PI step control (Dormand & Prince 1980; Hairer,
 //!   Nørsett & Wanner, *Solving ODEs I*, 2nd ed., 1993, II.4-5).
 //! * [`rk4::Rk4`]: the classical fixed-step Runge–Kutta 4 with Hermite dense output.
+//! * [`generalized_alpha::GeneralizedAlpha`]: the implicit generalised-α method on the
+//!   second-order form M(x) a = F(x, v, t) (Chung & Hulbert 1993), whose step is not
+//!   bound by the stiffest element.
 //!
 //! Both give the state at each requested output time (Dormand–Prince by landing a step
 //! on it, RK4 by interpolating within its step), count
@@ -12,6 +15,7 @@
 //! stops being finite or the step size collapses.
 
 pub mod dormand_prince;
+pub mod generalized_alpha;
 pub mod rk4;
 
 /// A first-order system y' = f(t, y). `rhs` must be a pure function of `(t, y)`:
@@ -32,6 +36,11 @@ pub struct Statistics {
     pub rejected_steps: u64,
     /// Evaluations of the right-hand side (force evaluations).
     pub force_evaluations: u64,
+    /// Newton iterations (implicit methods).
+    pub newton_iterations: u64,
+    /// Factorisations of the Newton matrix, each on a freshly assembled tangent
+    /// (implicit methods).
+    pub factorizations: u64,
 }
 
 /// Why an integration stopped.
@@ -43,6 +52,16 @@ pub enum IntegrationError {
         /// Time of the last finite state, s.
         time: f64,
         /// First non-finite component.
+        index: usize,
+    },
+    /// Newton's iteration failed even on the smallest retried step.
+    #[error("Newton's iteration did not converge at t = {time} s with a step of {step:e} s (largest correction in state component {index})")]
+    NewtonFailed {
+        /// Time reached, s.
+        time: f64,
+        /// The last step tried, s.
+        step: f64,
+        /// Component with the largest correction.
         index: usize,
     },
     /// The adaptive step size fell below its floor.
@@ -61,14 +80,18 @@ impl IntegrationError {
     /// The state component the error points at.
     pub fn index(&self) -> usize {
         match self {
-            Self::NonFinite { index, .. } | Self::StepSizeTooSmall { index, .. } => *index,
+            Self::NonFinite { index, .. }
+            | Self::StepSizeTooSmall { index, .. }
+            | Self::NewtonFailed { index, .. } => *index,
         }
     }
 
     /// The simulated time reached, s.
     pub fn time(&self) -> f64 {
         match self {
-            Self::NonFinite { time, .. } | Self::StepSizeTooSmall { time, .. } => *time,
+            Self::NonFinite { time, .. }
+            | Self::StepSizeTooSmall { time, .. }
+            | Self::NewtonFailed { time, .. } => *time,
         }
     }
 }

@@ -1,5 +1,7 @@
 //! Axial forces: strain, wall tension and effective tension (paper eqs. 10-11,
-//! MODEL-NOTES 2 and 2.0).
+//! docs/model.md "Tension"), and their tangent stiffness.
+
+use crate::vec2::{normal_projection, outer, plus, scale, Mat2, Vec2};
 
 /// Axial strain ε = (L − L0)/L0 of an element of stretched length `length` and
 /// unstretched length `unstretched` (both m). Paper eq. 10.
@@ -52,6 +54,27 @@ pub fn strain_for_effective_tension(
     p: PressureTerms,
 ) -> f64 {
     (t_eff - (1.0 - 2.0 * poisson_ratio) * (p.external - p.internal) + p.momentum) / axial_stiffness
+}
+
+/// Tangent stiffness of an element's axial force, N/m: with N the axial force along the
+/// unit tangent t of the element d = r_b − r_a (length L), the force N t on node a
+/// has −∂(N t)/∂r_b = −[(∂N/∂L) t tᵀ + (N/L)(I − t tᵀ)], and the same with the opposite
+/// sign on node b (the derivative of eqs. 10-11: ∂N/∂L = EA/L0; the second part is the
+/// geometric stiffness of the tension; Crisfield, *Non-linear Finite Element Analysis
+/// of Solids and Structures* vol. 1, 1991, §3.1). Returned is the block K_bb = K_aa
+/// = −K_ab = −K_ba. `axial_stiffness` EA (N), `unstretched` L0 (m), `force` N (N),
+/// `length` L (m).
+pub fn axial_tangent(
+    axial_stiffness: f64,
+    unstretched: f64,
+    force: f64,
+    length: f64,
+    tangent: Vec2,
+) -> Mat2 {
+    plus(
+        scale(outer(tangent, tangent), axial_stiffness / unstretched),
+        scale(normal_projection(tangent), force / length),
+    )
 }
 
 #[cfg(test)]

@@ -11,7 +11,7 @@
 //! The shear on an element is Q = (M_end − M_start)/L (eq. 19), applied along the
 //! element's left normal: +Q n on its end node and −Q n on its start node.
 
-use crate::vec2::Vec2;
+use crate::vec2::{outer, plus, scale, Mat2, Vec2};
 
 /// Signed turning angle φ (rad) from unit tangent `incoming` to unit tangent `outgoing`.
 ///
@@ -43,6 +43,46 @@ pub fn bending_moment(bending_stiffness: f64, angle: f64, mean_length: f64) -> f
 /// L (m) whose end nodes carry moments `m_start`, `m_end` (N m).
 pub fn shear_force(m_start: f64, m_end: f64, length: f64) -> f64 {
     (m_end - m_start) / length
+}
+
+/// Tangent stiffness of the bending at one interior node, N/m: the 3×3 blocks
+/// (nodes m − 1, m, m + 1) of the Hessian of the node's bending energy
+/// E = ½ c φ² (c = EJ / l, N m; φ the turning angle, rad), whose gradient the moments and
+/// shears of eqs. 14-19 are: K = c (∇φ ∇φᵀ + φ ∇²φ). φ = α_b − α_a for the direction
+/// angles α of the incoming element a and outgoing element b; for an element d of
+/// length L and unit tangent t (normal n), ∂α/∂d = n / L and
+/// ∂²α/∂d² = −(n tᵀ + t nᵀ) / L².
+pub fn bending_tangent(
+    coefficient: f64,
+    angle: f64,
+    incoming: (Vec2, f64),
+    outgoing: (Vec2, f64),
+) -> [[Mat2; 3]; 3] {
+    let grad = |(t, l): (Vec2, f64)| t.perp() * (1.0 / l);
+    let hess = |(t, l): (Vec2, f64)| {
+        let n = t.perp();
+        scale(plus(outer(n, t), outer(t, n)), -1.0 / (l * l))
+    };
+    let (ga, gb) = (grad(incoming), grad(outgoing));
+    let g = [ga, -ga - gb, gb];
+    let mut k = [[[[0.0; 2]; 2]; 3]; 3];
+    for (p, gp) in g.iter().enumerate() {
+        for (q, gq) in g.iter().enumerate() {
+            k[p][q] = scale(outer(*gp, *gq), coefficient);
+        }
+    }
+    // ∇²α_b on (m, m + 1) with the pair pattern, minus ∇²α_a on (m − 1, m).
+    for (first, h) in [
+        (1, scale(hess(outgoing), coefficient * angle)),
+        (0, scale(hess(incoming), -coefficient * angle)),
+    ] {
+        let (a, b) = (first, first + 1);
+        k[a][a] = plus(k[a][a], h);
+        k[b][b] = plus(k[b][b], h);
+        k[a][b] = plus(k[a][b], scale(h, -1.0));
+        k[b][a] = plus(k[b][a], scale(h, -1.0));
+    }
+    k
 }
 
 #[cfg(test)]

@@ -1,5 +1,7 @@
 //! Viscous axial structural damping (paper eqs. 20-21).
 
+use crate::vec2::{outer, scale, Mat2, Vec2};
+
 /// Damping coefficient c = 2 ξ sqrt(k m) of an element, N s/m, with k = EA/L0 its axial
 /// spring stiffness (N/m) and m its mass (kg). Eq. 20. The paper does not say which
 /// mass; we take the element's own mass (mass per length times L0), which is the mean
@@ -17,6 +19,13 @@ pub fn damping_coefficient(
 /// elongation (m/s), (v_end − v_start) · t. Eq. 21.
 pub fn damping_tension(coefficient: f64, elongation_rate: f64) -> f64 {
     coefficient * elongation_rate
+}
+
+/// Damping matrix of an element's damping force, N s/m: the force c ((v_b − v_a)·t) t
+/// on node a (eq. 21) has −∂/∂v_a = c t tᵀ, and the pair pattern of
+/// [`crate::loads::axial::axial_tangent`]; `coefficient` c (N s/m), `tangent` t.
+pub fn damping_tangent(coefficient: f64, tangent: Vec2) -> Mat2 {
+    scale(outer(tangent, tangent), coefficient)
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 //! only the part of the Froude–Krylov force that the effective tension does not carry
 //! ([`axial_froude_krylov_per_length`]).
 
-use crate::vec2::Vec2;
+use crate::vec2::{outer, scale, Mat2, Vec2};
 
 /// Component of `v` normal to the unit tangent `t`: v − (v·t) t (paper eq. 4).
 pub fn normal_component(v: Vec2, t: Vec2) -> Vec2 {
@@ -19,6 +19,25 @@ pub fn drag_per_length(
     relative_normal: Vec2,
 ) -> Vec2 {
     relative_normal * (0.5 * water_density * drag_coefficient * diameter * relative_normal.norm())
+}
+
+/// Damping matrix of the normal drag per unit length, N s/m²: −∂/∂v of
+/// [`drag_per_length`] for a node velocity v (the relative velocity is u − v). In 2-D
+/// the normal relative velocity is w n with w = (u − v)·n, so the drag is
+/// k |w| w n (k = ½ ρ_w C_d D_e) and its derivative 2 k |w| n nᵀ.
+pub fn drag_tangent(
+    water_density: f64,
+    drag_coefficient: f64,
+    diameter: f64,
+    relative: Vec2,
+    tangent: Vec2,
+) -> Mat2 {
+    let n = tangent.perp();
+    let w = relative.dot(n);
+    scale(
+        outer(n, n),
+        water_density * drag_coefficient * diameter * w.abs(),
+    )
 }
 
 /// Normal fluid inertia per unit length, N/m: ρ_w C_m A_e a_n with C_m = 1 + C_a
@@ -70,6 +89,22 @@ mod tests {
             axial_froude_krylov_per_length(1024.0, 0.12, 0.0, a, t),
             Vec2::ZERO
         );
+    }
+
+    #[test]
+    fn drag_tangent_is_the_derivative_of_the_drag() {
+        let (t, u) = (Vec2::new(0.6, 0.8), Vec2::new(0.7, -0.2));
+        let drag = |v: Vec2| drag_per_length(1024.0, 1.1, 0.4, normal_component(u - v, t));
+        let v = Vec2::new(0.1, 0.3);
+        let c = drag_tangent(1024.0, 1.1, 0.4, u - v, t);
+        let h = 1e-6;
+        for (col, dv) in [Vec2::new(h, 0.0), Vec2::new(0.0, h)]
+            .into_iter()
+            .enumerate()
+        {
+            let d = (drag(v + dv) - drag(v - dv)) * (-0.5 / h);
+            assert!((d.x - c[0][col]).abs() < 1e-5 && (d.y - c[1][col]).abs() < 1e-5);
+        }
     }
 
     #[test]

@@ -37,6 +37,59 @@ pub fn friction(
     -coefficient * normal * slip
 }
 
+/// Stiffness (N/m) and damping (N s/m) of the normal reaction on the vertical:
+/// −∂R/∂y = k_s D_e l and −∂R/∂ẏ = c_s D_e l while the soil pushes, zero otherwise
+/// (the derivative of [`normal_reaction`], same arguments).
+pub fn normal_reaction_tangent(
+    stiffness: f64,
+    damping: f64,
+    diameter: f64,
+    tributary: f64,
+    penetration: f64,
+    vertical_velocity: f64,
+) -> (f64, f64) {
+    let pushing = normal_reaction(
+        stiffness,
+        damping,
+        diameter,
+        tributary,
+        penetration,
+        vertical_velocity,
+    ) > 0.0;
+    if pushing {
+        (
+            stiffness * diameter * tributary,
+            damping * diameter * tributary,
+        )
+    } else {
+        (0.0, 0.0)
+    }
+}
+
+/// The derivatives of [`friction`] F_x = −μ R s(v_x) as tangent entries: with the normal
+/// reaction's tangent (k_R, c_R) of [`normal_reaction_tangent`], returns
+/// (K_xy, C_xx, C_xy) = (−μ s k_R, μ R / C_x while sliding slower than C_x (else 0),
+/// −μ s c_R), the entries of −∂F_x/∂y, −∂F_x/∂v_x and −∂F_x/∂v_y.
+pub fn friction_tangent(
+    coefficient: f64,
+    normal: f64,
+    normal_tangent: (f64, f64),
+    horizontal_velocity: f64,
+    friction_velocity: f64,
+) -> (f64, f64, f64) {
+    let slip = (horizontal_velocity / friction_velocity).clamp(-1.0, 1.0);
+    let c_xx = if horizontal_velocity.abs() < friction_velocity {
+        coefficient * normal / friction_velocity
+    } else {
+        0.0
+    };
+    (
+        -coefficient * slip * normal_tangent.0,
+        c_xx,
+        -coefficient * slip * normal_tangent.1,
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

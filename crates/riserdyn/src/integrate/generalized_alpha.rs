@@ -1,0 +1,523 @@
+//! The generalised-α method (Chung & Hulbert, *J. Appl. Mech.* 60, 1993) for the
+//! second-order system M(x) a = F(x, v, t), in the form of Arnold & Brüls
+//! (*Multibody Syst. Dyn.* 18, 2007), implicit, with Newton iterations on a banded
+//! Newton matrix.
+//!
+//! Each step enforces the equations of motion at the step's end, M ã_{n+1} = F_{n+1},
+//! with the true acceleration ã, and advances by Newmark's formulas on an
+//! acceleration-like variable a:
+//!
+//! * (1 − α_m) a_{n+1} + α_m a_n = (1 − α_f) ã_{n+1} + α_f ã_n, a_0 = ã_0;
+//! * x_{n+1} = x_n + h v_n + h² ((½ − β) a_n + β a_{n+1});
+//! * v_{n+1} = v_n + h ((1 − γ) a_n + γ a_{n+1}).
+//!
+//! The high-frequency spectral radius ρ∞ ∈ [0, 1] sets α_m = (2ρ∞ − 1)/(ρ∞ + 1),
+//! α_f = ρ∞/(ρ∞ + 1), γ = ½ − α_m + α_f, β = ¼ (1 − α_m + α_f)²: second order,
+//! unconditionally stable on linear problems, with the least low-frequency dissipation
+//! for the chosen high-frequency one (ρ∞ = 1: the trapezoidal rule, no dissipation;
+//! ρ∞ = 0: the highest modes are annihilated in one step).
+//!
+//! The unknown of the Newton iteration is ã_{n+1}; x and v move with it by
+//! ∂x/∂ã = β' h² and ∂v/∂ã = γ' h (β' = β (1 − α_f)/(1 − α_m), γ' = γ (1 − α_f)/(1 − α_m)),
+//! so the Newton matrix is S = M + γ' h C + β' h² K with C = −∂F/∂v and K = −∂F/∂x.
+//! It is factored (banded LU, [`crate::banded`]) and reused over iterations and steps
+//! while the iteration contracts well (modified Newton), and refactored at the current
+//! state when the contraction slows beyond [`SLOW_CONTRACTION`] or the step size
+//! changes. A step whose iteration fails (no convergence within the iteration limit,
+//! or a non-finite state) is retried as two half steps, recursively, then the
+//! integration stops with an error. Between step ends the state at an output time is
+//! the cubic Hermite interpolant of x from (x, v) and of v from (v, ã) at both ends.
+
+use super::{first_non_finite, IntegrationError, Statistics};
+use crate::banded::{BandLu, BandMatrix};
+
+/// A second-order mechanical system M(x) a = F(x, v, t).
+pub trait MechanicalSystem {
+    /// Number of degrees of freedom.
+    fn dofs(&self) -> usize;
+    /// Number of sub- and super-diagonals (kl, ku) of the Newton matrix.
+    fn bandwidth(&self) -> (usize, usize);
+    /// Evaluates the loads and the mass at time `t` (s), displacements `x` (m) and
+    /// velocities `v` (m/s); `residual`, `acceleration` and `newton_matrix` then refer
+    /// to this state.
+    fn evaluate(&mut self, t: f64, x: &[f64], v: &[f64]);
+    /// `r = M a − F` at the last evaluated state (N).
+    fn residual(&self, a: &[f64], r: &mut [f64]);
+    /// `a = M⁻¹ F` at the last evaluated state (m/s²).
+    fn acceleration(&self, a: &mut [f64]);
+    /// Writes `mass` M + `damping` C + `stiffness` K at the last evaluated state into
+    /// `out` (whose previous entries are discarded).
+    fn newton_matrix(&mut self, mass: f64, damping: f64, stiffness: f64, out: &mut BandMatrix);
+}
+
+/// A correction that shrinks by less than this factor per iteration triggers a fresh
+/// Newton matrix: beyond it a stale matrix costs more iterations than refactoring.
+pub const SLOW_CONTRACTION: f64 = 0.3;
+
+/// How many times a failing step is halved before the integration gives up.
+const MAX_HALVINGS: u32 = 10;
+
+/// Settings of the method.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    /// Nominal time step h, s (> 0).
+    pub step: f64,
+    /// High-frequency spectral radius ρ∞ in [0, 1].
+    pub spectral_radius: f64,
+    /// Converged when the largest displacement correction of an iteration is at most
+    /// this, m (> 0).
+    pub tolerance: f64,
+    /// Largest number of Newton iterations per step (≥ 1).
+    pub max_iterations: usize,
+}
+
+/// The method's coefficients for a spectral radius.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Coefficients {
+    /// α_m.
+    pub alpha_m: f64,
+    /// α_f.
+    pub alpha_f: f64,
+    /// β.
+    pub beta: f64,
+    /// γ.
+    pub gamma: f64,
+}
+
+impl Coefficients {
+    /// Chung & Hulbert's optimal coefficients for spectral radius `rho` ∈ [0, 1].
+    pub fn new(rho: f64) -> Self {
+        let alpha_m = (2.0 * rho - 1.0) / (rho + 1.0);
+        let alpha_f = rho / (rho + 1.0);
+        let gamma = 0.5 - alpha_m + alpha_f;
+        let beta = 0.25 * (1.0 - alpha_m + alpha_f).powi(2);
+        Self {
+            alpha_m,
+            alpha_f,
+            beta,
+            gamma,
+        }
+    }
+
+    /// (β', γ') = (β, γ) (1 − α_f)/(1 − α_m): the derivatives of x / h² and v / h with
+    /// respect to the end acceleration ã_{n+1}.
+    fn primed(&self) -> (f64, f64) {
+        let r = (1.0 - self.alpha_f) / (1.0 - self.alpha_m);
+        (self.beta * r, self.gamma * r)
+    }
+}
+
+/// A step end: time, displacement, velocity, true and Newmark accelerations.
+#[derive(Clone, Debug, PartialEq)]
+struct Point {
+    t: f64,
+    x: Vec<f64>,
+    v: Vec<f64>,
+    acc: Vec<f64>,
+    a: Vec<f64>,
+}
+
+/// Why one step's Newton iteration failed.
+#[derive(Clone, Copy, Debug)]
+struct StepFailure {
+    /// Degree of freedom with the largest last correction (or the non-finite one).
+    index: usize,
+    non_finite: bool,
+}
+
+/// The generalised-α integrator holding the current state.
+#[derive(Clone, Debug)]
+pub struct GeneralizedAlpha {
+    settings: Settings,
+    coefficients: Coefficients,
+    /// Time of the first step's start, s.
+    start: f64,
+    /// Nominal steps completed.
+    nominal_steps: u64,
+    now: Point,
+    previous: Point,
+    t_out: f64,
+    y_out: Vec<f64>,
+    matrix: BandMatrix,
+    lu: Option<BandLu>,
+    /// Step size the factorisation was built for, s.
+    lu_step: f64,
+    residual: Vec<f64>,
+    stats: Statistics,
+    initialized: bool,
+}
+
+impl GeneralizedAlpha {
+    /// Starts at time `t0` (s) from displacements `x0` (m) and velocities `v0` (m/s) of
+    /// `sys`.
+    pub fn new(
+        sys: &dyn MechanicalSystem,
+        t0: f64,
+        x0: Vec<f64>,
+        v0: Vec<f64>,
+        settings: Settings,
+    ) -> Self {
+        let n = x0.len();
+        let (kl, ku) = sys.bandwidth();
+        let point = Point {
+            t: t0,
+            x: x0,
+            v: v0,
+            acc: vec![0.0; n],
+            a: vec![0.0; n],
+        };
+        let mut y_out = point.x.clone();
+        y_out.extend_from_slice(&point.v);
+        Self {
+            settings,
+            coefficients: Coefficients::new(settings.spectral_radius),
+            start: t0,
+            nominal_steps: 0,
+            previous: point.clone(),
+            now: point,
+            t_out: t0,
+            y_out,
+            matrix: BandMatrix::zeros(n, kl, ku),
+            lu: None,
+            lu_step: f64::NAN,
+            residual: vec![0.0; n],
+            stats: Statistics::default(),
+            initialized: false,
+        }
+    }
+
+    /// Nominal step, s.
+    pub fn step(&self) -> f64 {
+        self.settings.step
+    }
+
+    /// Time of the last output, s.
+    pub fn time(&self) -> f64 {
+        self.t_out
+    }
+
+    /// State at the last output: displacements then velocities.
+    pub fn state(&self) -> &[f64] {
+        &self.y_out
+    }
+
+    /// Work done so far.
+    pub fn statistics(&self) -> Statistics {
+        self.stats
+    }
+
+    /// Advances to exactly `t_end` (≥ the current time).
+    pub fn advance_to(
+        &mut self,
+        sys: &mut dyn MechanicalSystem,
+        t_end: f64,
+    ) -> Result<(), IntegrationError> {
+        if t_end <= self.t_out {
+            return Ok(());
+        }
+        if !self.initialized {
+            sys.evaluate(self.now.t, &self.now.x, &self.now.v);
+            sys.acceleration(&mut self.now.acc);
+            self.now.a.clone_from(&self.now.acc);
+            self.stats.force_evaluations += 1;
+            self.initialized = true;
+        }
+        let h = self.settings.step;
+        // Step ends sit on the grid start + k h; an output within 1e-9 h of one is taken there.
+        while self.now.t < t_end - 1e-9 * h {
+            let next = self.start + (self.nominal_steps + 1) as f64 * h;
+            self.previous.clone_from(&self.now);
+            self.advance_halving(sys, next, 0)?;
+            self.nominal_steps += 1;
+            self.stats.steps += 1;
+        }
+        self.interpolate(t_end);
+        self.t_out = t_end;
+        Ok(())
+    }
+
+    /// Advances `now` to time `t_next`, in one step or, where Newton fails, two halves.
+    fn advance_halving(
+        &mut self,
+        sys: &mut dyn MechanicalSystem,
+        t_next: f64,
+        depth: u32,
+    ) -> Result<(), IntegrationError> {
+        let saved = self.now.clone();
+        let h = t_next - self.now.t;
+        match self.try_step(sys, h) {
+            Ok(()) => Ok(()),
+            Err(failure) => {
+                self.now = saved;
+                self.stats.rejected_steps += 1;
+                if depth >= MAX_HALVINGS {
+                    return Err(if failure.non_finite {
+                        IntegrationError::NonFinite {
+                            time: self.now.t,
+                            index: failure.index,
+                        }
+                    } else {
+                        IntegrationError::NewtonFailed {
+                            time: self.now.t,
+                            step: h,
+                            index: failure.index,
+                        }
+                    });
+                }
+                let mid = self.now.t + 0.5 * h;
+                self.advance_halving(sys, mid, depth + 1)?;
+                self.advance_halving(sys, t_next, depth + 1)
+            }
+        }
+    }
+
+    /// One step of size `h` from `now`, which it overwrites (also on failure).
+    fn try_step(&mut self, sys: &mut dyn MechanicalSystem, h: f64) -> Result<(), StepFailure> {
+        let c = self.coefficients;
+        let (bp, gp) = c.primed();
+        let n = self.now.x.len();
+        let p = &mut self.now;
+        // Predictor: the end acceleration equal to the start's.
+        let t = p.t + h;
+        for i in 0..n {
+            let a_new = (c.alpha_f * p.acc[i] - c.alpha_m * p.a[i] + (1.0 - c.alpha_f) * p.acc[i])
+                / (1.0 - c.alpha_m);
+            p.x[i] += h * p.v[i] + h * h * ((0.5 - c.beta) * p.a[i] + c.beta * a_new);
+            p.v[i] += h * ((1.0 - c.gamma) * p.a[i] + c.gamma * a_new);
+            p.a[i] = a_new;
+        }
+        p.t = t;
+        // Step sizes from differences of grid times differ in their last bits.
+        let mut refactor = self.lu.is_none() || (self.lu_step - h).abs() > 1e-9 * h;
+        let mut previous_correction = f64::INFINITY;
+        let mut fresh = false;
+        for _ in 0..self.settings.max_iterations {
+            sys.evaluate(t, &p.x, &p.v);
+            self.stats.force_evaluations += 1;
+            self.stats.newton_iterations += 1;
+            sys.residual(&p.acc, &mut self.residual);
+            if let Some(index) = first_non_finite(&self.residual) {
+                return Err(StepFailure {
+                    index,
+                    non_finite: true,
+                });
+            }
+            if refactor {
+                sys.newton_matrix(1.0, gp * h, bp * h * h, &mut self.matrix);
+                let factored = match &mut self.lu {
+                    Some(lu) => lu.refactorize(&self.matrix).map(|_| ()),
+                    None => self.matrix.factorize().map(|lu| self.lu = Some(lu)),
+                };
+                self.stats.factorizations += 1;
+                if let Err(e) = factored {
+                    self.lu = None;
+                    return Err(StepFailure {
+                        index: e.column,
+                        non_finite: false,
+                    });
+                }
+                self.lu_step = h;
+                refactor = false;
+                fresh = true;
+            }
+            let lu = self.lu.as_ref().expect("factorised above");
+            // S Δ = −r.
+            self.residual.iter_mut().for_each(|r| *r = -*r);
+            lu.solve_in_place(&mut self.residual);
+            let (mut correction, mut index) = (0.0_f64, 0);
+            let scale = bp * h * h;
+            let ratio = (1.0 - c.alpha_f) / (1.0 - c.alpha_m);
+            for (i, &d) in self.residual.iter().enumerate() {
+                p.acc[i] += d;
+                p.a[i] += ratio * d;
+                p.x[i] += scale * d;
+                p.v[i] += gp * h * d;
+                if (scale * d).abs() > correction || !d.is_finite() {
+                    (correction, index) = ((scale * d).abs(), i);
+                }
+            }
+            if !correction.is_finite() {
+                return Err(StepFailure {
+                    index,
+                    non_finite: true,
+                });
+            }
+            if correction <= self.settings.tolerance {
+                return Ok(());
+            }
+            let contraction = correction / previous_correction;
+            if contraction > SLOW_CONTRACTION {
+                if fresh && contraction >= 1.0 {
+                    // Diverging on an up-to-date matrix: let the step be halved.
+                    return Err(StepFailure {
+                        index,
+                        non_finite: false,
+                    });
+                }
+                refactor = !fresh;
+            }
+            previous_correction = correction;
+        }
+        Err(StepFailure {
+            index: 0,
+            non_finite: false,
+        })
+    }
+
+    /// Cubic Hermite interpolation on [previous, now] into `y_out`.
+    fn interpolate(&mut self, t: f64) {
+        let (a, b) = (&self.previous, &self.now);
+        let n = b.x.len();
+        let h = b.t - a.t;
+        if h <= 0.0 || (t - b.t).abs() <= 1e-9 * self.settings.step {
+            self.y_out[..n].copy_from_slice(&b.x);
+            self.y_out[n..].copy_from_slice(&b.v);
+            return;
+        }
+        let s = (t - a.t) / h;
+        let (h00, h10) = ((1.0 + 2.0 * s) * (1.0 - s).powi(2), s * (1.0 - s).powi(2));
+        let (h01, h11) = (s * s * (3.0 - 2.0 * s), s * s * (s - 1.0));
+        for i in 0..n {
+            self.y_out[i] = h00 * a.x[i] + h10 * h * a.v[i] + h01 * b.x[i] + h11 * h * b.v[i];
+            self.y_out[n + i] =
+                h00 * a.v[i] + h10 * h * a.acc[i] + h01 * b.v[i] + h11 * h * b.acc[i];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Independent linear oscillators m a + c v + k x = f(t) (diagonal Newton matrix).
+    struct Oscillators {
+        mass: Vec<f64>,
+        damping: Vec<f64>,
+        stiffness: Vec<f64>,
+        forcing: fn(f64) -> f64,
+        force: Vec<f64>,
+    }
+
+    impl Oscillators {
+        fn new(omega: &[f64], zeta: f64, forcing: fn(f64) -> f64) -> Self {
+            Self {
+                mass: vec![1.0; omega.len()],
+                damping: omega.iter().map(|w| 2.0 * zeta * w).collect(),
+                stiffness: omega.iter().map(|w| w * w).collect(),
+                forcing,
+                force: vec![0.0; omega.len()],
+            }
+        }
+    }
+
+    impl MechanicalSystem for Oscillators {
+        fn dofs(&self) -> usize {
+            self.mass.len()
+        }
+        fn bandwidth(&self) -> (usize, usize) {
+            (0, 0)
+        }
+        fn evaluate(&mut self, t: f64, x: &[f64], v: &[f64]) {
+            for i in 0..x.len() {
+                self.force[i] =
+                    (self.forcing)(t) - self.damping[i] * v[i] - self.stiffness[i] * x[i];
+            }
+        }
+        fn residual(&self, a: &[f64], r: &mut [f64]) {
+            for i in 0..a.len() {
+                r[i] = self.mass[i] * a[i] - self.force[i];
+            }
+        }
+        fn acceleration(&self, a: &mut [f64]) {
+            for ((a, f), m) in a.iter_mut().zip(&self.force).zip(&self.mass) {
+                *a = f / m;
+            }
+        }
+        fn newton_matrix(&mut self, mass: f64, damping: f64, stiffness: f64, out: &mut BandMatrix) {
+            out.clear();
+            for i in 0..self.mass.len() {
+                out.add(
+                    i,
+                    i,
+                    mass * self.mass[i] + damping * self.damping[i] + stiffness * self.stiffness[i],
+                );
+            }
+        }
+    }
+
+    fn settings(step: f64, rho: f64) -> Settings {
+        Settings {
+            step,
+            spectral_radius: rho,
+            tolerance: 1e-13,
+            max_iterations: 10,
+        }
+    }
+
+    fn free_vibration(omega: f64, h: f64, rho: f64, t_end: f64) -> (f64, f64) {
+        let mut sys = Oscillators::new(&[omega], 0.0, |_| 0.0);
+        let mut ga = GeneralizedAlpha::new(&sys, 0.0, vec![1.0], vec![0.0], settings(h, rho));
+        ga.advance_to(&mut sys, t_end).unwrap();
+        (ga.state()[0], ga.state()[1])
+    }
+
+    #[test]
+    fn second_order_for_every_spectral_radius() {
+        for rho in [0.0, 0.4, 0.8, 1.0] {
+            let err = |h: f64| (free_vibration(1.0, h, rho, 10.0).0 - 10f64.cos()).abs();
+            let order = (err(0.02) / err(0.01)).log2();
+            assert!((order - 2.0).abs() < 0.1, "rho {rho}: order {order}");
+        }
+    }
+
+    #[test]
+    fn trapezoidal_rule_keeps_the_energy_of_a_linear_oscillator() {
+        // ρ∞ = 1 at ω h = 2 (a coarse step): energy kept to rounding over 1000 steps.
+        let (x, v) = free_vibration(4.0, 0.5, 1.0, 500.0);
+        let energy = 0.5 * v * v + 0.5 * 16.0 * x * x;
+        assert!((energy / 8.0 - 1.0).abs() < 1e-10, "{energy}");
+    }
+
+    #[test]
+    fn high_modes_decay_at_the_spectral_radius() {
+        // ω h = 1e8: the amplification per step tends to ρ∞ (Chung & Hulbert 1993), a
+        // triple eigenvalue −ρ∞ for the optimal coefficients, so the amplitude after k
+        // steps goes as k² ρ∞^k: measured over steps 300-400, the ratio per step is
+        // ρ∞ (4/3)^(2/100) ≈ 1.006 ρ∞.
+        for rho in [0.0, 0.3, 0.6, 0.9] {
+            let h = 1e-2;
+            let size = |steps: usize| {
+                let (x, v) = free_vibration(1e10, h, rho, h * steps as f64);
+                x.abs().max(v.abs() / 1e10)
+            };
+            if rho == 0.0 {
+                assert!(size(40) < 1e-12, "rho 0: {}", size(40));
+            } else {
+                let per_step = (size(400) / size(300)).powf(0.01);
+                assert!(
+                    (per_step / rho - 1.006).abs() < 0.01,
+                    "rho {rho}: {per_step}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn forced_response_and_output_between_steps() {
+        // x'' + x = cos(2t), x(0) = 0, v(0) = 0: x = (cos t − cos 2t)/3.
+        let mut sys = Oscillators::new(&[1.0], 0.0, |t| (2.0 * t).cos());
+        let mut ga = GeneralizedAlpha::new(&sys, 0.0, vec![0.0], vec![0.0], settings(0.003, 0.6));
+        for k in 1..=37 {
+            let t = 0.1 * k as f64;
+            ga.advance_to(&mut sys, t).unwrap();
+            assert_eq!(ga.time(), t);
+            let exact = (t.cos() - (2.0 * t).cos()) / 3.0;
+            let exact_v = (-t.sin() + 2.0 * (2.0 * t).sin()) / 3.0;
+            assert!((ga.state()[0] - exact).abs() < 1e-4, "t {t}");
+            assert!((ga.state()[1] - exact_v).abs() < 1e-4, "t {t}");
+        }
+        // Linear: one iteration with a fresh matrix converges, then every step takes
+        // one more to confirm; one factorisation serves the whole run.
+        assert_eq!(ga.statistics().factorizations, 1);
+    }
+}
