@@ -37,8 +37,10 @@ fn energy(case: &Case, sim: &Simulation, pos: &[Vec2], vel: &[Vec2]) -> f64 {
     kinetic + potential
 }
 
-#[test]
-fn free_vibration_conserves_energy() {
+/// Runs the undamped, drag-free paper riser from a smooth transverse deflection of
+/// 2 m amplitude for 60 s with `integrator`; returns the largest energy drift and the
+/// peak kinetic energy, J.
+fn free_vibration_energy(integrator: Integrator) -> (f64, f64) {
     let mut case = common::paper_case();
     case.waves = None;
     case.riser.damping_ratio = 0.0;
@@ -46,13 +48,8 @@ fn free_vibration_conserves_energy() {
     case.riser.added_mass_coefficient = 0.0;
     case.simulation.duration = 60.0;
     case.simulation.output_interval = 0.5;
-    case.simulation.integrator = Integrator::DormandPrince {
-        rtol: 1e-10,
-        atol: 1e-10,
-        max_step: 0.05,
-    };
+    case.simulation.integrator = integrator;
     let mut sim = Simulation::new(&case).unwrap();
-    // A smooth transverse deflection of 2 m amplitude.
     let mut p = sim.initial_positions().to_vec();
     let n = case.riser.elements;
     let base = p.clone();
@@ -76,12 +73,50 @@ fn free_vibration_conserves_energy() {
         })
         .fold(0.0, f64::max);
     let drift = e.iter().map(|x| (x - e[0]).abs()).fold(0.0, f64::max);
+    (drift, kinetic_max)
+}
+
+#[test]
+fn free_vibration_conserves_energy() {
+    let (drift, kinetic_max) = free_vibration_energy(Integrator::DormandPrince {
+        rtol: 1e-10,
+        atol: 1e-10,
+        max_step: 0.05,
+    });
     eprintln!("energy: drift {drift:.3e} J, peak kinetic energy {kinetic_max:.3e} J");
     assert!(kinetic_max > 1e3, "the riser hardly moved: {kinetic_max} J");
     assert!(
         drift < 1e-6 * kinetic_max,
         "energy drift {drift} J against kinetic energy {kinetic_max} J"
     );
+}
+
+#[test]
+fn implicit_integrator_without_numerical_damping_keeps_the_energy() {
+    // ρ∞ = 1 is the trapezoidal rule: no numerical dissipation. On this nonlinear
+    // system its energy error is bounded, second order in the step, and carries no
+    // secular drift; with ρ∞ = 0.7 the numerical damping of the
+    // modes the step resolves badly shows as a loss of energy.
+    let implicit = |step: f64, rho: f64| {
+        free_vibration_energy(Integrator::GeneralizedAlpha {
+            time_step: Some(step),
+            spectral_radius: rho,
+            newton_tolerance: 1e-10,
+            newton_iterations: 50,
+        })
+    };
+    let (coarse, kinetic_max) = implicit(0.02, 1.0);
+    let (fine, _) = implicit(0.01, 1.0);
+    let (damped, _) = implicit(0.02, 0.7);
+    eprintln!(
+        "generalized-alpha energy error: rho 1: {coarse:.3e} J (h 0.02 s), {fine:.3e} J \
+         (h 0.01 s); rho 0.7: {damped:.3e} J; peak kinetic {kinetic_max:.3e} J"
+    );
+    assert!(kinetic_max > 1e3, "the riser hardly moved: {kinetic_max} J");
+    assert!(coarse < 1e-3 * kinetic_max, "{coarse} J against {kinetic_max} J");
+    let order = (coarse / fine).log2();
+    assert!(order > 1.7, "energy error of order {order} in the step");
+    assert!(damped > 2.0 * coarse, "rho 0.7 {damped} J, rho 1 {coarse} J");
 }
 
 #[test]
