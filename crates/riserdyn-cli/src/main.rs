@@ -326,6 +326,7 @@ fn summary(
         "error": error,
         "warnings": sim.warnings(),
         "case": loaded.resolved,
+        "elements": sim.system().elements(),
         "wall_time_s": wall,
         "steps": report.statistics.steps,
         "rejected_steps": report.statistics.rejected_steps,

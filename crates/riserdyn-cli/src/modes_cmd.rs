@@ -31,7 +31,7 @@ pub fn analyse(sim: &Simulation, count: usize) -> Result<ModalAnalysis, String> 
         Some(s) => s.clone(),
         None => solve_statics(
             case,
-            &sim.catenary().nodes(case.riser.elements),
+            &sim.catenary().nodes(&sim.arc_lengths()),
             StaticsOptions::default(),
         )
         .map_err(|e| e.to_string())?,

@@ -173,6 +173,20 @@ pub fn periodic_residual_rms(x: &[f64], period: usize) -> f64 {
     (r2 / x.len() as f64).sqrt()
 }
 
+/// The mesh in words: "nodes every 17.5 m", or "elements of 2.0 to 17.5 m" when they
+/// differ.
+fn node_spacing(riser: &riserdyn::model::Riser) -> String {
+    let l = riser.element_lengths();
+    let (lo, hi) = l.iter().fold((f64::INFINITY, 0.0_f64), |(lo, hi), &v| {
+        (lo.min(v), hi.max(v))
+    });
+    if hi - lo <= 1e-9 * hi {
+        format!("nodes every {} m", f(hi, 1))
+    } else {
+        format!("elements of {} to {} m", f(lo, 1), f(hi, 1))
+    }
+}
+
 /// Arc length (m) of the first node more than `TOUCHDOWN_TOLERANCE` above a seabed at
 /// `depth`, counting from the lower pin; None when the riser does not reach it.
 pub fn touchdown(positions: &[Vec2], arc: &[f64], depth: f64) -> Option<f64> {
@@ -820,12 +834,11 @@ fn results_section(outcome: &StudyOutcome, numbers: &[CaseNumbers]) -> Vec<Block
         Block::Heading(3, "Touchdown and solver".into()),
         Block::Para(format!(
             "Touchdown: arc length from the lower pin of the first node more than \
-             {TOUCHDOWN_TOLERANCE} m above the seabed in the last configuration (nodes \
-             every {} m).",
+             {TOUCHDOWN_TOLERANCE} m above the seabed in the last configuration ({}).",
             outcome
                 .cases
                 .first()
-                .map_or("?".into(), |c| f(c.case.riser.element_length(), 1))
+                .map_or("?".into(), |c| node_spacing(&c.case.riser))
         )),
         table(
             &[
@@ -1798,10 +1811,8 @@ set = ["contents.slug_wavelength=2.44", "seabed.depth=555"]
             .enumerate()
             .map(|(i, c)| {
                 let case = c.loaded.case.clone();
-                let ne = case.riser.elements;
-                let arc: Vec<f64> = (0..=ne)
-                    .map(|k| k as f64 * case.riser.element_length())
-                    .collect();
+                let ne = case.riser.element_count();
+                let arc = case.riser.node_arc_lengths();
                 let mut col = Collector::new(ne, study.start_up, study.snapshots.clone());
                 let level = 1e6 * (1.0 - 0.1 * i as f64);
                 for k in 0..=600 {

@@ -121,7 +121,7 @@ fn run_case(
     };
     let writer = ResultsWriter::create(&dir.join(&c.name), &layout)
         .map_err(|e| format!("case {}: {e}", c.name))?;
-    let collector = Collector::new(case.riser.elements, start_up, snapshots.to_vec());
+    let collector = Collector::new(case.riser.element_count(), start_up, snapshots.to_vec());
     let mut recorder = Tee(Tee(writer, collector), Progress { bar, last: 0.0 });
     let start = Instant::now();
     let outcome = sim.run(&mut recorder);

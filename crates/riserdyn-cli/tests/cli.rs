@@ -110,6 +110,124 @@ fn zero_elements_are_refused() {
     );
 }
 
+/// The default case meshed by `sections` (TOML [[riser.sections]] tables, appended at
+/// the end) instead of `riser.elements`; the file name in `dir`.
+fn with_sections(dir: &Path, sections: &str) -> String {
+    let text = include_str!("../../../cases/default.toml");
+    let text = format!("{}\n{sections}", text.replacen("elements = 80\n", "", 1));
+    std::fs::write(dir.join("graded.toml"), &text).unwrap();
+    text
+}
+
+/// 1-based line of the first line of `text` from byte `from` on that starts with
+/// `needle`.
+fn line_after(text: &str, from: usize, needle: &str) -> usize {
+    let at = from + text[from..].find(needle).expect("present");
+    text[..at].lines().count() + 1
+}
+
+#[test]
+fn bad_sections_are_refused_with_key_value_and_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let sections = "[[riser.sections]]\nlength = 700.0\nelement_length = 17.5\n\
+                    [[riser.sections]]\nlength = -5.0\nelement_length = 2.0\n\
+                    [[riser.sections]]\nlength = 600.0\nelement_length = 0.0\n\
+                    [[riser.sections]]\nlength = 100.0\nelement_length = 120.0\n";
+    let text = with_sections(dir.path(), sections);
+    let start = text.find("[[riser.sections]]").unwrap();
+    let o = riserdyn(dir.path(), &["check", "graded.toml"]);
+    assert_refused(
+        &o,
+        &[
+            &format!(
+                "line {}: riser.sections[1].length = -5: expected a finite number > 0 (m)",
+                line_after(&text, start, "length = -5.0")
+            ),
+            &format!(
+                "line {}: riser.sections[2].element_length = 0: expected a number > 0",
+                line_after(&text, start, "element_length = 0.0")
+            ),
+            &format!(
+                "line {}: riser.sections[3].element_length = 120: expected a number > 0 \
+                 and ≤ the section's length = 100 (m)",
+                line_after(&text, start, "element_length = 120.0")
+            ),
+            "riser.sections = 4 sections summing to 1395 m: expected section lengths summing \
+             to riser.length = 1400 m (within 1e-6 relative)",
+        ],
+    );
+    // Both the element count and sections, and neither.
+    let text = include_str!("../../../cases/default.toml");
+    let both = format!("{text}\n[[riser.sections]]\nlength = 1400.0\nelement_length = 10.0\n");
+    std::fs::write(dir.path().join("both.toml"), &both).unwrap();
+    assert_refused(
+        &riserdyn(dir.path(), &["check", "both.toml"]),
+        &[&format!(
+            "line {}: riser.elements = 80: given together with [[riser.sections]]",
+            line_of("elements = 80")
+        )],
+    );
+    std::fs::write(
+        dir.path().join("neither.toml"),
+        text.replacen("elements = 80\n", "", 1),
+    )
+    .unwrap();
+    assert_refused(
+        &riserdyn(dir.path(), &["check", "neither.toml"]),
+        &[
+            "riser.elements: missing; expected an integer ≥ 2, the number of equal elements \
+           (or [[riser.sections]] instead)",
+        ],
+    );
+}
+
+#[test]
+fn a_graded_run_writes_its_arc_lengths_and_element_count() {
+    let dir = tempfile::tempdir().unwrap();
+    with_sections(
+        dir.path(),
+        "[[riser.sections]]\nlength = 300.0\nelement_length = 17.5\n\
+         [[riser.sections]]\nlength = 100.0\nelement_length = 5.0\n\
+         [[riser.sections]]\nlength = 1000.0\nelement_length = 20.0\n",
+    );
+    let o = riserdyn(
+        dir.path(),
+        &[
+            "run",
+            "graded.toml",
+            "--out",
+            "r",
+            "--set",
+            "simulation.duration=0.5",
+            "--set",
+            "contents.model=none",
+            "--quiet",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r = dir.path().join("r");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(r.join("summary.json")).unwrap()).unwrap();
+    // ceil(300 / 17.5) = 18, 20, 50 elements.
+    assert_eq!(summary["elements"], 88);
+    assert_eq!(
+        summary["case"]["riser"]["sections"][1]["element_length"],
+        5.0
+    );
+    let mut nc = netcdf3::FileReader::open(r.join("fields.nc")).unwrap();
+    let s = nc.read_var_f64("arc_length_node").unwrap();
+    let mid = nc.read_var_f64("arc_length_element").unwrap();
+    assert_eq!((s.len(), mid.len()), (89, 88));
+    assert!((s[18] - 300.0).abs() < 1e-9 && (s[38] - 400.0).abs() < 1e-9);
+    assert!((s[1] - 300.0 / 18.0).abs() < 1e-9 && (s[88] - 1400.0).abs() < 1e-9);
+    // Element 20 is the third of the 5 m section.
+    assert!((mid[20] - 312.5).abs() < 1e-9);
+    let units = nc
+        .data_set()
+        .get_var_attr_as_string("arc_length_node", "units");
+    assert_eq!(units.as_deref(), Some("m"));
+}
+
 #[test]
 fn non_positive_diameter_is_refused() {
     let o = check_edited("outer_diameter = 0.396", "outer_diameter = 0.0");

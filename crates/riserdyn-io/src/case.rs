@@ -26,8 +26,8 @@ use std::sync::Arc;
 
 use miette::{LabeledSpan, NamedSource, SourceSpan};
 use riserdyn::model::{
-    Case, Contents, Current, Ends, Flow, HarmonicMotion, Integrator, Riser, Sea, Seabed,
-    Simulation, SlugModel, Start, WaveTheory, Waves,
+    AxialDamping, Case, Contents, Current, Ends, Flow, HarmonicMotion, Integrator, Mesh, Riser,
+    Sea, Seabed, Section, Simulation, SlugModel, Start, WaveTheory, Waves,
 };
 use riserdyn::Vec2;
 use serde::{Deserialize, Serialize};
@@ -38,7 +38,7 @@ use toml::Spanned;
 pub mod defaults {
     /// `riser.poisson_ratio`: an incompressible wall, OrcaFlex's default (MODEL-NOTES 2.0).
     pub const POISSON_RATIO: f64 = 0.5;
-    /// `riser.damping_ratio`, paper Table 1.
+    /// `riser.damping_ratio` (damping = "element-ratio"), paper Table 1.
     pub const DAMPING_RATIO: f64 = 0.2;
     /// `riser.drag_coefficient`, paper Table 1.
     pub const DRAG_COEFFICIENT: f64 = 1.0;
@@ -379,7 +379,23 @@ const KEYS: &[(&str, &str)] = &[
     ("name", "a string (free text)"),
     ("riser", "a table [riser]"),
     ("riser.length", "a number > 0, the unstretched length (m)"),
-    ("riser.elements", "an integer ≥ 2, the number of elements"),
+    (
+        "riser.elements",
+        "an integer ≥ 2, the number of equal elements (or [[riser.sections]] instead)",
+    ),
+    (
+        "riser.sections",
+        "an array of [[riser.sections]] tables, each with length and element_length (m), \
+         instead of riser.elements",
+    ),
+    (
+        "riser.sections.length",
+        "a number > 0, the section's unstretched length (m)",
+    ),
+    (
+        "riser.sections.element_length",
+        "a number > 0 and ≤ the section's length, its largest element length (m)",
+    ),
     (
         "riser.outer_diameter",
         "a number > 0, the outer diameter (m)",
@@ -396,8 +412,22 @@ const KEYS: &[(&str, &str)] = &[
     ("riser.bending_stiffness", "a number ≥ 0, EJ (N m^2)"),
     ("riser.poisson_ratio", "a number in [0, 0.5] (-)"),
     (
+        "riser.damping",
+        "one of \"element-ratio\", \"material\", \"rayleigh\"",
+    ),
+    (
         "riser.damping_ratio",
-        "a number ≥ 0, the critical damping ratio (-)",
+        "a number ≥ 0, the critical damping ratio of each element (-) \
+         (damping = \"element-ratio\")",
+    ),
+    (
+        "riser.axial_damping",
+        "a number ≥ 0, the material damping coefficient c_a (N s) (damping = \"material\")",
+    ),
+    (
+        "riser.rayleigh_stiffness",
+        "a number ≥ 0, the stiffness-proportional coefficient beta (s) \
+         (damping = \"rayleigh\")",
     ),
     ("riser.drag_coefficient", "a number ≥ 0 (-)"),
     ("riser.added_mass_coefficient", "a number ≥ 0 (-)"),
@@ -518,9 +548,20 @@ const KEYS: &[(&str, &str)] = &[
     ("simulation.start", "one of \"static\", \"catenary\""),
 ];
 
-/// The key without array indices: `current.profile[2][0]` → `current.profile`.
-fn schema_key(key: &str) -> &str {
-    key.find('[').map_or(key, |i| &key[..i])
+/// The key without array indices: `current.profile[2][0]` → `current.profile`,
+/// `riser.sections[1].length` → `riser.sections.length`.
+fn schema_key(key: &str) -> String {
+    let mut out = String::with_capacity(key.len());
+    let mut depth = 0;
+    for ch in key.chars() {
+        match ch {
+            '[' => depth += 1,
+            ']' => depth -= 1,
+            _ if depth == 0 => out.push(ch),
+            _ => {}
+        }
+    }
+    out
 }
 
 fn parent_of(key: &str) -> &str {
@@ -529,6 +570,7 @@ fn parent_of(key: &str) -> &str {
 
 fn expectation(key: &str) -> &'static str {
     let key = schema_key(key);
+    let key = key.as_str();
     KEYS.iter()
         .find(|(k, _)| *k == key)
         .map_or("a key of the case file", |(_, e)| e)
@@ -537,6 +579,8 @@ fn expectation(key: &str) -> &'static str {
 /// What a section allows: `name, [riser], …` at the top, `length, elements, …` in
 /// `[riser]`.
 fn allowed_keys(section: &str) -> String {
+    let section = schema_key(section);
+    let section = section.as_str();
     let tables: Vec<&str> = KEYS
         .iter()
         .filter(|(_, e)| e.starts_with("a table"))
@@ -870,11 +914,47 @@ struct RawRiser {
     #[serde(skip_serializing_if = "Option::is_none")]
     poisson_ratio: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    damping: Option<RawDamping>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     damping_ratio: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    axial_damping: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rayleigh_stiffness: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     drag_coefficient: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     added_mass_coefficient: Option<f64>,
+    // Last: an array of tables follows the plain keys in TOML.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    sections: Option<Vec<RawSection>>,
+}
+
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawSection {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    length: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    element_length: Option<f64>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+enum RawDamping {
+    ElementRatio,
+    Material,
+    Rayleigh,
+}
+
+impl RawDamping {
+    fn name(self) -> &'static str {
+        match self {
+            RawDamping::ElementRatio => "element-ratio",
+            RawDamping::Material => "material",
+            RawDamping::Rayleigh => "rayleigh",
+        }
+    }
 }
 
 #[derive(Debug, Default, Deserialize, Serialize)]
@@ -1319,6 +1399,37 @@ impl RawCase {
     /// The raw form of a case with every key set (absent optional sections stay absent).
     fn resolved(case: &Case) -> Self {
         let r = &case.riser;
+        let (elements, sections) = match &r.mesh {
+            Mesh::Uniform { elements } => (Some(*elements), None),
+            Mesh::Sections(sections) => (
+                None,
+                Some(
+                    sections
+                        .iter()
+                        .map(|s| RawSection {
+                            length: Some(s.length),
+                            element_length: Some(s.element_length),
+                        })
+                        .collect(),
+                ),
+            ),
+        };
+        let (damping, damping_ratio, axial_damping, rayleigh_stiffness) = match r.damping {
+            AxialDamping::ElementRatio { damping_ratio } => {
+                (RawDamping::ElementRatio, Some(damping_ratio), None, None)
+            }
+            AxialDamping::Material { axial_damping } => {
+                (RawDamping::Material, None, Some(axial_damping), None)
+            }
+            AxialDamping::Rayleigh {
+                stiffness_coefficient,
+            } => (
+                RawDamping::Rayleigh,
+                None,
+                None,
+                Some(stiffness_coefficient),
+            ),
+        };
         let (integrator, rtol, atol, max_step, time_step, courant) =
             match case.simulation.integrator {
                 Integrator::Rk4 { time_step, courant } => (
@@ -1346,14 +1457,18 @@ impl RawCase {
             name: Some(case.name.clone()),
             riser: RawRiser {
                 length: Some(r.length),
-                elements: Some(r.elements),
+                elements,
+                sections,
                 outer_diameter: Some(r.outer_diameter),
                 inner_diameter: Some(r.inner_diameter),
                 mass_per_length: Some(r.mass_per_length),
                 axial_stiffness: Some(r.axial_stiffness),
                 bending_stiffness: Some(r.bending_stiffness),
                 poisson_ratio: Some(r.poisson_ratio),
-                damping_ratio: Some(r.damping_ratio),
+                damping: Some(damping),
+                damping_ratio,
+                axial_damping,
+                rayleigh_stiffness,
                 drag_coefficient: Some(r.drag_coefficient),
                 added_mass_coefficient: Some(r.added_mass_coefficient),
             },
@@ -1451,26 +1566,91 @@ impl Conversion {
         })
     }
 
-    /// A key that belongs to the other integrator.
-    fn foreign(
-        &mut self,
-        key: &str,
-        value: Option<f64>,
-        owner: RawIntegrator,
-        used: RawIntegrator,
-    ) {
+    /// A key that belongs to another choice of the selector `selector` (a dotted key
+    /// such as `simulation.integrator`): `owner` is the choice it applies to, `used`
+    /// the case's.
+    fn foreign(&mut self, key: &str, value: Option<f64>, selector: &str, owner: &str, used: &str) {
         if let Some(v) = value {
+            let leaf = &selector[selector.rfind('.').map_or(0, |i| i + 1)..];
             self.problems.push(Problem {
-                key: format!("simulation.{key}"),
+                key: key.to_string(),
                 value: Some(v.to_string()),
                 message: format!(
-                    "applies only to integrator = \"{}\", and this case has integrator = \"{}\"; \
-                     remove it or change simulation.integrator",
-                    owner.name(),
-                    used.name()
+                    "applies only to {leaf} = \"{owner}\", and this case has {leaf} = \"{used}\"; \
+                     remove it or change {selector}"
                 ),
                 location: Location::Unknown,
             });
+        }
+    }
+
+    /// The mesh: `riser.elements` or `[[riser.sections]]`, one of the two.
+    fn mesh(&mut self, elements: Option<usize>, sections: Option<Vec<RawSection>>) -> Mesh {
+        match (elements, sections) {
+            (elements, None) => Mesh::Uniform {
+                elements: self.required("riser.elements", elements, 0),
+            },
+            (given, Some(sections)) => {
+                if let Some(n) = given {
+                    self.problems.push(Problem {
+                        key: "riser.elements".to_string(),
+                        value: Some(n.to_string()),
+                        message: "given together with [[riser.sections]]; give either \
+                                  riser.elements (equal elements) or riser.sections, not both"
+                            .to_string(),
+                        location: Location::Unknown,
+                    });
+                }
+                Mesh::Sections(
+                    sections
+                        .into_iter()
+                        .enumerate()
+                        .map(|(i, s)| Section {
+                            length: self.number(&format!("riser.sections[{i}].length"), s.length),
+                            element_length: self.number(
+                                &format!("riser.sections[{i}].element_length"),
+                                s.element_length,
+                            ),
+                        })
+                        .collect(),
+                )
+            }
+        }
+    }
+
+    /// The damping law of `riser.damping` with its own key; the keys of the other laws
+    /// are problems.
+    fn damping(&mut self, r: &RawRiser) -> AxialDamping {
+        let kind = r.damping.unwrap_or(RawDamping::ElementRatio);
+        let keys = [
+            (
+                RawDamping::ElementRatio,
+                "riser.damping_ratio",
+                r.damping_ratio,
+            ),
+            (RawDamping::Material, "riser.axial_damping", r.axial_damping),
+            (
+                RawDamping::Rayleigh,
+                "riser.rayleigh_stiffness",
+                r.rayleigh_stiffness,
+            ),
+        ];
+        for (owner, key, value) in keys {
+            if owner != kind {
+                self.foreign(key, value, "riser.damping", owner.name(), kind.name());
+            }
+        }
+        match kind {
+            RawDamping::ElementRatio => AxialDamping::ElementRatio {
+                damping_ratio: r.damping_ratio.unwrap_or(defaults::DAMPING_RATIO),
+            },
+            RawDamping::Material => AxialDamping::Material {
+                axial_damping: self.number("riser.axial_damping", r.axial_damping),
+            },
+            RawDamping::Rayleigh => AxialDamping::Rayleigh {
+                stiffness_coefficient: self
+                    .number("riser.rayleigh_stiffness", r.rayleigh_stiffness),
+            },
         }
     }
 
@@ -1579,16 +1759,17 @@ impl TryFrom<RawCase> for Case {
         };
 
         let r = raw.riser;
+        let damping = c.damping(&r);
         let riser = Riser {
             length: c.number("riser.length", r.length),
-            elements: c.required("riser.elements", r.elements, 0),
+            mesh: c.mesh(r.elements, r.sections),
             outer_diameter: c.number("riser.outer_diameter", r.outer_diameter),
             inner_diameter: c.number("riser.inner_diameter", r.inner_diameter),
             mass_per_length: c.number("riser.mass_per_length", r.mass_per_length),
             axial_stiffness: c.number("riser.axial_stiffness", r.axial_stiffness),
             bending_stiffness: c.number("riser.bending_stiffness", r.bending_stiffness),
             poisson_ratio: r.poisson_ratio.unwrap_or(defaults::POISSON_RATIO),
-            damping_ratio: r.damping_ratio.unwrap_or(defaults::DAMPING_RATIO),
+            damping,
             drag_coefficient: r.drag_coefficient.unwrap_or(defaults::DRAG_COEFFICIENT),
             added_mass_coefficient: r
                 .added_mass_coefficient
@@ -1639,20 +1820,24 @@ impl TryFrom<RawCase> for Case {
         let contents = c.contents(raw.contents);
         let s = raw.simulation;
         let kind = s.integrator.unwrap_or(RawIntegrator::Rk4);
-        let (rk4, dp) = (RawIntegrator::Rk4, RawIntegrator::DormandPrince);
+        let (rk4, dp) = (
+            RawIntegrator::Rk4.name(),
+            RawIntegrator::DormandPrince.name(),
+        );
+        let selector = "simulation.integrator";
         let integrator = match kind {
             RawIntegrator::Rk4 => {
-                c.foreign("rtol", s.rtol, dp, kind);
-                c.foreign("atol", s.atol, dp, kind);
-                c.foreign("max_step", s.max_step, dp, kind);
+                c.foreign("simulation.rtol", s.rtol, selector, dp, rk4);
+                c.foreign("simulation.atol", s.atol, selector, dp, rk4);
+                c.foreign("simulation.max_step", s.max_step, selector, dp, rk4);
                 Integrator::Rk4 {
                     time_step: s.time_step,
                     courant: s.courant.unwrap_or(defaults::COURANT),
                 }
             }
             RawIntegrator::DormandPrince => {
-                c.foreign("time_step", s.time_step, rk4, kind);
-                c.foreign("courant", s.courant, rk4, kind);
+                c.foreign("simulation.time_step", s.time_step, selector, rk4, dp);
+                c.foreign("simulation.courant", s.courant, selector, rk4, dp);
                 Integrator::DormandPrince {
                     rtol: s.rtol.unwrap_or(defaults::RTOL),
                     atol: s.atol.unwrap_or(defaults::ATOL),
@@ -1741,6 +1926,16 @@ mod tests {
             + 1
     }
 
+    /// `text` (with `elements = 80`) meshed by `sections` (TOML) instead; the default
+    /// sections are the paper's 80 elements as 20 + 60 of 17.5 m.
+    fn with_sections(text: &str, sections: Option<&str>) -> String {
+        let sections = sections.unwrap_or(
+            "[[riser.sections]]\nlength = 350\nelement_length = 17.5\n\
+             [[riser.sections]]\nlength = 1050\nelement_length = 17.5\n",
+        );
+        format!("{}\n{sections}", text.replacen("elements = 80\n", "", 1))
+    }
+
     /// Asserts that the message contains every piece.
     fn assert_has(message: &str, pieces: &[&str]) {
         for piece in pieces {
@@ -1797,14 +1992,14 @@ output_interval = 0.1
             name: "Pollio & Mossa T2: slug flow, wavelength 5.12 m, regular wave".to_string(),
             riser: Riser {
                 length: 1400.0,
-                elements: 80,
+                mesh: Mesh::Uniform { elements: 80 },
                 outer_diameter: 0.396,
                 inner_diameter: 0.305,
                 mass_per_length: 165.0,
                 axial_stiffness: 5e8,
                 bending_stiffness: 1.208e5,
                 poisson_ratio: 0.5,
-                damping_ratio: 0.2,
+                damping: AxialDamping::ElementRatio { damping_ratio: 0.2 },
                 drag_coefficient: 1.0,
                 added_mass_coefficient: 1.0,
             },
@@ -1868,9 +2063,12 @@ output_interval = 0.1
         for (key, _) in KEYS {
             let leaf = &key[key.rfind('.').map_or(0, |i| i + 1)..];
             let is_table = expectation(key).starts_with("a table");
+            let is_array_of_tables = expectation(key).starts_with("an array of [[");
             let documented = text.lines().any(|l| {
                 let l = l.trim_start_matches(['#', ' ']);
-                if is_table {
+                if is_array_of_tables {
+                    l == format!("[[{key}]]")
+                } else if is_table {
                     l == format!("[{key}]")
                 } else {
                     l.starts_with(&format!("{leaf} = "))
@@ -1890,7 +2088,10 @@ output_interval = 0.1
         let c = &loaded.case;
         assert_eq!(c.name, "minimal");
         assert_eq!(c.riser.poisson_ratio, 0.5);
-        assert_eq!(c.riser.damping_ratio, 0.2);
+        assert_eq!(
+            c.riser.damping,
+            AxialDamping::ElementRatio { damping_ratio: 0.2 }
+        );
         assert_eq!(c.riser.drag_coefficient, 1.0);
         assert_eq!(c.riser.added_mass_coefficient, 1.0);
         assert_eq!(c.ends.bottom_motion, None);
@@ -2082,18 +2283,28 @@ output_interval = 0.1
             let resolved = serde_json::to_value(RawCase::resolved(&loaded.case)).unwrap();
             json_keys("", &resolved, &mut keys);
         }
-        for contents in CONTENTS_VARIANTS {
-            let loaded = load(&text, contents).unwrap();
+        let riser_variants: [&[&str]; 2] = [
+            &["riser.damping=material", "riser.axial_damping=2e6"],
+            &["riser.damping=rayleigh", "riser.rayleigh_stiffness=0.004"],
+        ];
+        for overrides in CONTENTS_VARIANTS.iter().chain(&riser_variants) {
+            let loaded = load(&text, overrides).unwrap();
             let resolved = serde_json::to_value(RawCase::resolved(&loaded.case)).unwrap();
             json_keys("", &resolved, &mut keys);
         }
+        let sections = with_sections(&text, None);
+        let resolved = serde_json::to_value(RawCase::resolved(&load(&sections, &[]).unwrap().case));
+        json_keys("", &resolved.unwrap(), &mut keys);
         let schema: Vec<&str> = KEYS.iter().map(|(k, _)| *k).collect();
         for key in &keys {
-            assert!(schema.contains(&schema_key(key)), "{key} is not in KEYS");
+            assert!(
+                schema.contains(&schema_key(key).as_str()),
+                "{key} is not in KEYS"
+            );
         }
         for key in schema {
             assert!(
-                keys.iter().any(|k| k == key),
+                keys.iter().any(|k| schema_key(k) == key),
                 "{key} of KEYS is not a field"
             );
         }
@@ -2109,7 +2320,7 @@ output_interval = 0.1
                 &format!("line {}", line(&text, "lenght")),
                 "riser.lenght = 1400.0",
                 "unknown key",
-                "[riser] allows only: length, elements, outer_diameter",
+                "[riser] allows only: length, elements, sections, outer_diameter",
             ],
         );
 
@@ -2661,6 +2872,153 @@ output_interval = 0.1
                 &format!("line {}", line(&text, "length")),
                 "riser.length = -1400: expected a finite number > 0 (m)",
             ],
+        );
+    }
+
+    #[test]
+    fn sections_mesh_the_riser() {
+        let graded = "[[riser.sections]]\nlength = 500\nelement_length = 17.5\n\
+                      [[riser.sections]]\nlength = 100\nelement_length = 2\n\
+                      [[riser.sections]]\nlength = 800\nelement_length = 17.5\n";
+        let case = load(&with_sections(MINIMAL, Some(graded)), &[])
+            .unwrap()
+            .case;
+        // ceil(500 / 17.5) = 29 elements of 17.24 m, 50 of 2 m, ceil(800 / 17.5) = 46.
+        assert_eq!(case.riser.element_count(), 29 + 50 + 46);
+        let l = case.riser.element_lengths();
+        assert!((l[0] - 500.0 / 29.0).abs() < 1e-12 && (l[29] - 2.0).abs() < 1e-12);
+        let s = case.riser.node_arc_lengths();
+        assert!((s[29] - 500.0).abs() < 1e-9 && (s[79] - 600.0).abs() < 1e-9);
+        assert_eq!(s[125], 1400.0);
+        // The same mesh as 80 equal elements, and it writes back as sections.
+        let loaded = load(&with_sections(MINIMAL, None), &[]).unwrap();
+        assert_eq!(loaded.case.riser.element_lengths(), vec![17.5; 80]);
+        assert_eq!(loaded.resolved["riser"]["sections"][1]["length"], 1050.0);
+        assert!(loaded.resolved["riser"].get("elements").is_none());
+        let again = load_case_str(&resolved_case_toml(&loaded), "again.toml", &[]).unwrap();
+        assert_eq!(again.case.riser, loaded.case.riser);
+    }
+
+    #[test]
+    fn elements_and_sections_are_one_or_the_other() {
+        let both = with_sections(MINIMAL, None)
+            .replace("length = 1400\n", "length = 1400\nelements = 80\n");
+        let e = error(&both, &[]);
+        assert_has(
+            &e.to_string(),
+            &[
+                &format!("line {}", line(&both, "elements")),
+                "riser.elements = 80: given together with [[riser.sections]]",
+            ],
+        );
+        let neither = MINIMAL.replace("elements = 80\n", "");
+        assert_has(
+            &error(&neither, &[]).to_string(),
+            &["riser.elements: missing; expected an integer ≥ 2, the number of equal elements (or [[riser.sections]] instead)"],
+        );
+    }
+
+    #[test]
+    fn bad_sections_are_refused_with_key_value_and_line() {
+        let text = with_sections(
+            MINIMAL,
+            Some(
+                "[[riser.sections]]\nlength = 700\nelement_length = 17.5\n\
+                 [[riser.sections]]\nlength = 0\nelement_length = 2\n\
+                 [[riser.sections]]\nlength = 300\nelement_length = 350\n\
+                 [[riser.sections]]\nlength = 300\nelement_length = -1\n",
+            ),
+        );
+        let e = error(&text, &[]);
+        let at = |needle: &str| {
+            let i = text.find(needle).unwrap();
+            format!("line {}", line_of(&text, i))
+        };
+        assert_has(
+            &e.to_string(),
+            &[
+                &at("length = 0"),
+                "riser.sections[1].length = 0: expected a finite number > 0 (m)",
+                &at("element_length = 350"),
+                "riser.sections[2].element_length = 350: expected a number > 0 and ≤ the \
+                 section's length = 300 (m)",
+                &at("element_length = -1"),
+                "riser.sections[3].element_length = -1",
+                "riser.sections = 4 sections summing to 1300 m: expected section lengths \
+                 summing to riser.length = 1400 m",
+            ],
+        );
+        // A missing key of a section, and an unknown one.
+        let text = with_sections(MINIMAL, Some("[[riser.sections]]\nlength = 1400\n"));
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &["riser.sections[0].element_length: missing; expected a number > 0 and ≤ the section's length"],
+        );
+        let text = with_sections(
+            MINIMAL,
+            Some("[[riser.sections]]\nlength = 1400\nelement_length = 10\nelements = 3\n"),
+        );
+        assert_has(
+            &error(&text, &[]).to_string(),
+            &[
+                &format!("line {}", line(&text, "elements = 3")),
+                "riser.sections[0].elements = 3: unknown key; [riser.sections[0]] allows \
+                 only: length, element_length",
+            ],
+        );
+    }
+
+    #[test]
+    fn damping_laws_take_only_their_own_key() {
+        let case = load(
+            MINIMAL,
+            &["riser.damping=material", "riser.axial_damping=2.01e6"],
+        );
+        assert_eq!(
+            case.unwrap().case.riser.damping,
+            AxialDamping::Material {
+                axial_damping: 2.01e6
+            }
+        );
+        let case = load(
+            MINIMAL,
+            &["riser.damping=rayleigh", "riser.rayleigh_stiffness=4e-3"],
+        );
+        assert_eq!(
+            case.unwrap().case.riser.damping,
+            AxialDamping::Rayleigh {
+                stiffness_coefficient: 4e-3
+            }
+        );
+        // The default case leaves damping_ratio commented out: it switches.
+        assert!(load(
+            default_case_text(),
+            &["riser.damping=material", "riser.axial_damping=2e6"]
+        )
+        .is_ok());
+        let text = MINIMAL.replace("elements = 80\n", "elements = 80\ndamping_ratio = 0.1\n");
+        let e = error(&text, &["riser.damping=material"]);
+        assert_has(
+            &e.to_string(),
+            &[
+                &format!("line {}", line(&text, "damping_ratio")),
+                "riser.damping_ratio = 0.1: applies only to damping = \"element-ratio\", and \
+                 this case has damping = \"material\"; remove it or change riser.damping",
+                "riser.axial_damping: missing; expected a number ≥ 0, the material damping \
+                 coefficient c_a (N s)",
+            ],
+        );
+        let text = MINIMAL.replace("elements = 80\n", "elements = 80\naxial_damping = -1\n");
+        assert_has(
+            &error(&text, &["riser.damping=material"]).to_string(),
+            &[
+                &format!("line {}", line(&text, "axial_damping")),
+                "riser.axial_damping = -1: expected a finite number ≥ 0 (N s)",
+            ],
+        );
+        assert_has(
+            &error(MINIMAL, &["riser.damping=viscous"]).to_string(),
+            &["riser.damping = viscous: unknown value; expected one of \"element-ratio\""],
         );
     }
 

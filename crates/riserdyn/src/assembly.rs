@@ -13,7 +13,7 @@ use crate::environment::Environment;
 use crate::loads::axial::{effective_tension, external_pressure, strain, wall_tension};
 use crate::loads::bending::{bending_moment, shear_force, turning_angle};
 use crate::loads::contents::{ContentsState, InternalFlow};
-use crate::loads::damping::{damping_coefficient, damping_tension};
+use crate::loads::damping::damping_tension;
 use crate::loads::morison::{
     axial_froude_krylov_per_length, drag_per_length, inertia_per_length, normal_component,
 };
@@ -65,6 +65,8 @@ pub struct RiserSystem {
     unstretched: Vec<f64>,
     /// Axial damping coefficient per element, N s/m.
     damping: Vec<f64>,
+    /// Largest critical damping ratio of an element, c_j / (2 sqrt(k_j m_j)) (-).
+    damping_ratio_max: f64,
     /// Mean unstretched length of the two elements at each node (bending), m.
     bending_length: Vec<f64>,
     /// Nodal share of unstretched length, m.
@@ -116,13 +118,13 @@ impl Workspace {
 }
 
 impl RiserSystem {
-    /// Discretises the riser of `case` into equal elements; `initial` (node positions,
-    /// m) sets the default inclination limits of slug model 2.
+    /// Discretises the riser of `case` into its mesh's elements
+    /// ([`Riser::element_lengths`]); `initial` (node positions, m) sets the default
+    /// inclination limits of slug model 2.
     pub fn new(case: &Case, initial: &[Vec2]) -> Self {
         let r = &case.riser;
-        let n = r.elements;
-        let l0 = r.element_length();
-        let unstretched = vec![l0; n];
+        let unstretched = r.element_lengths();
+        let n = unstretched.len();
         let mut flow = InternalFlow::new(&case.contents, r, case.sea.density, case.sea.gravity);
         if let Some(f) = &mut flow {
             f.resolve_inclination_limits(initial);
@@ -139,17 +141,15 @@ impl RiserSystem {
             (0.0, 0.0)
         };
         // Structural damping uses the mean mass moving with the pipe.
+        let moving = r.mass_per_length + mean_contents;
         let damping = unstretched
             .iter()
-            .map(|&l| {
-                damping_coefficient(
-                    r.damping_ratio,
-                    r.axial_stiffness,
-                    l,
-                    (r.mass_per_length + mean_contents) * l,
-                )
-            })
+            .map(|&l| r.damping.element_coefficient(r.axial_stiffness, l, moving))
             .collect();
+        let damping_ratio_max = unstretched
+            .iter()
+            .map(|&l| r.damping.element_ratio(r.axial_stiffness, l, moving))
+            .fold(0.0, f64::max);
         let mut tributary = vec![0.0; n + 1];
         for (j, &l) in unstretched.iter().enumerate() {
             tributary[j] += 0.5 * l;
@@ -170,6 +170,7 @@ impl RiserSystem {
             flow,
             unstretched,
             damping,
+            damping_ratio_max,
             bending_length,
             tributary,
             node_mass,
@@ -201,6 +202,20 @@ impl RiserSystem {
     /// Unstretched element lengths, m.
     pub fn unstretched(&self) -> &[f64] {
         &self.unstretched
+    }
+
+    /// Axial damping coefficient of each element, N s/m (eq. 21).
+    pub fn damping(&self) -> &[f64] {
+        &self.damping
+    }
+
+    /// Largest critical damping ratio of an element's axial dashpot,
+    /// max_j c_j / (2 sqrt(k_j m_j)) with k_j = EA / L0_j and m_j the element's mass
+    /// moving with the pipe (-): the paper's ξ for the element-ratio law; for a
+    /// material coefficient it is that of the shortest element. The ratio the RK4
+    /// stability bound takes for the element-scale modes.
+    pub fn damping_ratio_max(&self) -> f64 {
+        self.damping_ratio_max
     }
 
     /// Nodal mass of the pipe alone, kg (the contents' share varies in time).

@@ -341,18 +341,19 @@ impl Catenary {
             + self.d[i + 1] * (h * (t3 - t2))
     }
 
-    /// `elements + 1` points (m) at s_i = i L / elements; the first is the lower pin
-    /// and the last the upper pin exactly. Panics if `elements == 0`.
-    pub fn nodes(&self, elements: usize) -> Vec<Vec2> {
+    /// The points (m) at the unstretched arc lengths `arc_lengths` (m, increasing from
+    /// 0 to L: the nodes of any mesh, [`crate::model::Riser::node_arc_lengths`]); the
+    /// first is the lower pin and the last the upper pin exactly. Nodes off the RK4
+    /// grid are interpolated ([`position`](Self::position)). Panics with fewer than two
+    /// arc lengths.
+    pub fn nodes(&self, arc_lengths: &[f64]) -> Vec<Vec2> {
         assert!(
-            elements > 0,
+            arc_lengths.len() >= 2,
             "a discretised line needs at least one element"
         );
-        let mut n: Vec<Vec2> = (0..=elements)
-            .map(|i| self.position(i as f64 * self.length / elements as f64))
-            .collect();
+        let mut n: Vec<Vec2> = arc_lengths.iter().map(|&s| self.position(s)).collect();
         n[0] = self.p[0];
-        n[elements] = *self.p.last().expect("grid is not empty");
+        *n.last_mut().expect("two nodes at least") = *self.p.last().expect("grid is not empty");
         n
     }
 }
@@ -534,6 +535,11 @@ mod tests {
     const BOTTOM: Vec2 = Vec2::new(0.0, -555.0);
     const TOP: Vec2 = Vec2::new(1200.0, -5.0);
 
+    /// Arc lengths of `n` equal elements along the catenary `c`, m.
+    fn equal(c: &Catenary, n: usize) -> Vec<f64> {
+        (0..=n).map(|i| i as f64 * c.length() / n as f64).collect()
+    }
+
     fn elastic(s: f64, y: f64, t: f64) -> f64 {
         let _ = (s, y);
         t / EA
@@ -573,7 +579,7 @@ mod tests {
             assert_eq!(c.touchdown().is_some(), seabed.is_some());
             if let Some(td) = c.touchdown() {
                 assert!((td.y + 555.0).abs() < 1e-6);
-                assert!(c.nodes(80).iter().all(|q| q.y >= -555.0 - 1e-6));
+                assert!(c.nodes(&equal(&c, 80)).iter().all(|q| q.y >= -555.0 - 1e-6));
             }
         }
         // Free hanging: lowest point about 27 m below the lower pin near s = 228 m.
@@ -582,7 +588,10 @@ mod tests {
         assert!((s_low - 228.0).abs() < 5.0, "s_low {s_low}");
         let low = c.position(s_low);
         assert!((low.y - (-555.0 - 27.0)).abs() < 1.0, "lowest {}", low.y);
-        assert!(c.nodes(1400).iter().all(|q| q.y >= low.y - 1e-9));
+        assert!(c
+            .nodes(&equal(&c, 1400))
+            .iter()
+            .all(|q| q.y >= low.y - 1e-9));
     }
 
     /// Irvine's closed-form elastic catenary, and the stretched length.
@@ -608,7 +617,7 @@ mod tests {
         let prim = |v: f64| (v * h.hypot(v) + h * h * (v / h).asinh()) / (2.0 * w);
         let stretched = 1400.0 + (prim(v0 + w * 1400.0) - prim(v0)) / EA;
         // (4 nodes per grid step: chords fall short of the arcs by ~4e-7 m in total.)
-        let n = c.nodes(4 * STEPS);
+        let n = c.nodes(&equal(&c, 4 * STEPS));
         let chords: f64 = n.windows(2).map(|e| (e[1] - e[0]).norm()).sum();
         assert!((chords - stretched).abs() < 1e-6, "{chords} vs {stretched}");
         // Equal tension angle at the top: tangent slope V(L)/H.
@@ -673,7 +682,11 @@ mod tests {
             let left = Catenary::solve(&p).unwrap();
             assert_relative_eq!(left.top_tension(), right.top_tension(), max_relative = 1e-9);
             assert!((left.laid_length() - right.laid_length()).abs() < 1e-6);
-            for (a, b) in left.nodes(80).iter().zip(right.nodes(80)) {
+            for (a, b) in left
+                .nodes(&equal(&left, 80))
+                .iter()
+                .zip(right.nodes(&equal(&right, 80)))
+            {
                 assert!((*a - Vec2::new(100.0 - b.x, b.y)).norm() < 1e-6);
             }
         }
@@ -697,7 +710,7 @@ mod tests {
             // Central differences of the nodes against (1 + eps) t at mid-element.
             let n = 3840;
             let ds = 1400.0 / n as f64;
-            let nodes = c.nodes(n);
+            let nodes = c.nodes(&equal(&c, n));
             let lb = c.laid_length();
             for (i, e) in nodes.windows(2).enumerate() {
                 let s = (i as f64 + 0.5) * ds;

@@ -4,6 +4,9 @@
 //! The field names are the case-file keys (`riser.length`, `ends.top`, …), so that a
 //! [`InvalidParameter`] from [`Case::validate`] names the key the user wrote.
 
+use crate::loads::damping::{
+    damping_coefficient, equivalent_damping_ratio, material_damping_coefficient,
+};
 use crate::vec2::Vec2;
 
 /// The riser: geometry and material (paper Table 1).
@@ -11,8 +14,8 @@ use crate::vec2::Vec2;
 pub struct Riser {
     /// Unstretched length, m (> 0). Paper: 1400.
     pub length: f64,
-    /// Number of elements N (≥ 2); the riser has N + 1 nodes. Paper: 80.
-    pub elements: usize,
+    /// How the riser is divided into elements. Paper: 80 equal elements.
+    pub mesh: Mesh,
     /// Outer (hydrodynamic) diameter D_e, m (> 0). Paper: 0.396.
     pub outer_diameter: f64,
     /// Inner (bore) diameter D_i, m (0 ≤ D_i < D_e). Paper: 0.305.
@@ -26,8 +29,9 @@ pub struct Riser {
     /// Poisson's ratio of the wall ν, in [0, 0.5] (MODEL-NOTES 2.0). Default 0.5;
     /// the paper's literal eq. 10 is 0.
     pub poisson_ratio: f64,
-    /// Critical damping ratio ξ of the axial structural damping (eq. 20), ≥ 0. Paper: 0.2.
-    pub damping_ratio: f64,
+    /// The axial structural damping law (eqs. 20-21; docs/model.md, "Structural
+    /// damping"). Paper: element ratio ξ = 0.2.
+    pub damping: AxialDamping,
     /// Normal drag coefficient C_d (Morison), ≥ 0. Paper: 1.
     pub drag_coefficient: f64,
     /// Normal added-mass coefficient C_a = c_in − 1, ≥ 0. Paper: 1.
@@ -45,9 +49,165 @@ impl Riser {
         std::f64::consts::PI * self.inner_diameter.powi(2) / 4.0
     }
 
-    /// Unstretched element length L0 = length / N, m.
-    pub fn element_length(&self) -> f64 {
-        self.length / self.elements as f64
+    /// Number of elements N; the riser has N + 1 nodes.
+    pub fn element_count(&self) -> usize {
+        match &self.mesh {
+            Mesh::Uniform { elements } => *elements,
+            Mesh::Sections(sections) => sections.iter().map(Section::elements).sum(),
+        }
+    }
+
+    /// Unstretched length of each element from the lower pin, m (N values). Uniform:
+    /// length / N each. Sections: each section's length / its element count, the
+    /// section lengths scaled by length / (their sum) so that the elements add up to
+    /// the riser's length exactly ([`Case::validate`] holds the sum within 1e-6).
+    pub fn element_lengths(&self) -> Vec<f64> {
+        match &self.mesh {
+            Mesh::Uniform { elements } => vec![self.length / *elements as f64; *elements],
+            Mesh::Sections(sections) => {
+                let scale = self.length / sections.iter().map(|s| s.length).sum::<f64>();
+                sections
+                    .iter()
+                    .flat_map(|s| {
+                        let n = s.elements();
+                        std::iter::repeat_n(s.length * scale / n as f64, n)
+                    })
+                    .collect()
+            }
+        }
+    }
+
+    /// Unstretched arc length of each node from the lower pin, m (N + 1 values, from 0
+    /// to the riser's length): i L / N on a uniform mesh, the cumulative element
+    /// lengths on sections.
+    pub fn node_arc_lengths(&self) -> Vec<f64> {
+        if let Mesh::Uniform { elements } = self.mesh {
+            return (0..=elements)
+                .map(|i| i as f64 * self.length / elements as f64)
+                .collect();
+        }
+        let lengths = self.element_lengths();
+        let mut s = Vec::with_capacity(lengths.len() + 1);
+        s.push(0.0);
+        let mut run = 0.0;
+        for l in &lengths {
+            run += l;
+            s.push(run);
+        }
+        if let Some(last) = s.last_mut() {
+            *last = self.length;
+        }
+        s
+    }
+}
+
+/// How the riser is divided into elements.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Mesh {
+    /// `elements` equal elements (≥ 2): `riser.elements`.
+    Uniform {
+        /// Number of elements N.
+        elements: usize,
+    },
+    /// Sections contiguous along the unstretched length from the lower pin, each of
+    /// equal elements (`[[riser.sections]]`; OrcaFlex's "segment length" per section).
+    Sections(Vec<Section>),
+}
+
+/// A length of riser meshed with equal elements no longer than `element_length`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Section {
+    /// Unstretched length of the section, m (> 0).
+    pub length: f64,
+    /// Largest element length in the section, m (0 < element_length ≤ length).
+    pub element_length: f64,
+}
+
+impl Section {
+    /// Number of elements n = ceil(length / element_length); a ratio within 1e-9 of an
+    /// integer counts as that integer (1.1 / 0.1 is 11.000000000000002 in floating
+    /// point, and means 11 elements). 0 for a section that is not valid.
+    pub fn elements(&self) -> usize {
+        let ratio = self.length / self.element_length;
+        if !(ratio.is_finite() && ratio > 0.0) {
+            return 0;
+        }
+        (ratio * (1.0 - 1e-9)).ceil() as usize
+    }
+}
+
+/// The law of the axial structural damping: a dashpot along each element, whose
+/// damping tension is c_j times its rate of elongation (eq. 21; docs/model.md,
+/// "Structural damping"). c_a (N s) is the material coefficient of the damping tension
+/// c_a dε/dt; on an element of unstretched length l, c_j = c_a / l.
+#[derive(Clone, Debug, PartialEq)]
+pub enum AxialDamping {
+    /// The paper's eq. 20: c_j = 2 ξ sqrt(k_j m_j), k_j = EA / l, m_j = m_l l. This is
+    /// c_a = 2 ξ l sqrt(EA m_l): the material damping falls with the element length,
+    /// so that a refined mesh is less damped (MODEL-NOTES 6.3).
+    ElementRatio {
+        /// Critical damping ratio ξ of each element, ≥ 0 (-). Paper: 0.2.
+        damping_ratio: f64,
+    },
+    /// A material coefficient c_a, N s (≥ 0): damping tension c_a dε/dt, MoorDyn's BA
+    /// (Hall, MoorDyn v2 theory). The same on every mesh.
+    Material {
+        /// c_a, N s.
+        axial_damping: f64,
+    },
+    /// Stiffness-proportional (Rayleigh) damping of the axial springs: damping tension
+    /// β EA dε/dt, i.e. c_a = β EA (Clough & Penzien, *Dynamics of Structures*, 1993,
+    /// ch. 12).
+    Rayleigh {
+        /// β, s (≥ 0).
+        stiffness_coefficient: f64,
+    },
+}
+
+impl AxialDamping {
+    /// Damping coefficient c_j of an element, N s/m, for axial stiffness EA (N),
+    /// unstretched length `unstretched` l (m) and mass per length moving with the pipe
+    /// `mass_per_length` m_l (kg/m).
+    pub fn element_coefficient(
+        &self,
+        axial_stiffness: f64,
+        unstretched: f64,
+        mass_per_length: f64,
+    ) -> f64 {
+        match *self {
+            AxialDamping::ElementRatio { damping_ratio } => damping_coefficient(
+                damping_ratio,
+                axial_stiffness,
+                unstretched,
+                mass_per_length * unstretched,
+            ),
+            AxialDamping::Material { axial_damping } => {
+                material_damping_coefficient(axial_damping, unstretched)
+            }
+            AxialDamping::Rayleigh {
+                stiffness_coefficient,
+            } => material_damping_coefficient(stiffness_coefficient * axial_stiffness, unstretched),
+        }
+    }
+
+    /// The element's critical damping ratio c_j / (2 sqrt(k_j m_j)), k_j = EA / l,
+    /// m_j = m_l l (-): ξ itself for the element-ratio law, c_a / (2 l sqrt(EA m_l))
+    /// for a material coefficient c_a. Arguments as [`element_coefficient`](Self::element_coefficient).
+    pub fn element_ratio(
+        &self,
+        axial_stiffness: f64,
+        unstretched: f64,
+        mass_per_length: f64,
+    ) -> f64 {
+        match *self {
+            AxialDamping::ElementRatio { damping_ratio } => damping_ratio,
+            _ => equivalent_damping_ratio(
+                self.element_coefficient(axial_stiffness, unstretched, mass_per_length),
+                axial_stiffness,
+                unstretched,
+                mass_per_length * unstretched,
+            ),
+        }
     }
 }
 
@@ -373,6 +533,58 @@ impl Checker {
         self.non_negative("contents.roughness", f.roughness, "m");
     }
 
+    /// The element count, or the sections: each with a length > 0 and an element
+    /// length in (0, length], their lengths summing to the riser's within 1e-6
+    /// relative, two elements at least in all.
+    fn mesh(&mut self, r: &Riser) {
+        let sections = match &r.mesh {
+            Mesh::Uniform { elements } => {
+                if *elements < 2 {
+                    self.fail("riser.elements", elements, "an integer ≥ 2");
+                }
+                return;
+            }
+            Mesh::Sections(sections) => sections,
+        };
+        let before = self.problems.len();
+        if sections.is_empty() {
+            self.fail(
+                "riser.sections",
+                "[]",
+                "at least one [[riser.sections]] table with length and element_length (m)",
+            );
+            return;
+        }
+        for (i, s) in sections.iter().enumerate() {
+            self.positive(&format!("riser.sections[{i}].length"), s.length, "m");
+            self.finite(
+                &format!("riser.sections[{i}].element_length"),
+                s.element_length,
+                |v| v > 0.0 && (v <= s.length || !(s.length.is_finite() && s.length > 0.0)),
+                &format!("a number > 0 and ≤ the section's length = {} (m)", s.length),
+            );
+        }
+        let sum: f64 = sections.iter().map(|s| s.length).sum();
+        if sum.is_finite() && r.length.is_finite() && (sum - r.length).abs() > 1e-6 * r.length {
+            self.fail(
+                "riser.sections",
+                format!("{} sections summing to {sum} m", sections.len()),
+                format!(
+                    "section lengths summing to riser.length = {} m (within 1e-6 relative)",
+                    r.length
+                ),
+            );
+        }
+        let count = r.element_count();
+        if self.problems.len() == before && count < 2 {
+            self.fail(
+                "riser.sections",
+                format!("{count} element"),
+                "two elements at least in all",
+            );
+        }
+    }
+
     fn motion(&mut self, key: &str, m: &HarmonicMotion) {
         self.point(&format!("{key}.amplitude"), m.amplitude);
         self.positive(&format!("{key}.period"), m.period, "s");
@@ -467,9 +679,7 @@ impl Case {
         };
         let r = &self.riser;
         c.positive("riser.length", r.length, "m");
-        if r.elements < 2 {
-            c.fail("riser.elements", r.elements, "an integer ≥ 2");
-        }
+        c.mesh(r);
         c.positive("riser.outer_diameter", r.outer_diameter, "m");
         c.finite(
             "riser.inner_diameter",
@@ -489,7 +699,17 @@ impl Case {
             |v| (0.0..=0.5).contains(&v),
             "a number in [0, 0.5]",
         );
-        c.non_negative("riser.damping_ratio", r.damping_ratio, "-");
+        match r.damping {
+            AxialDamping::ElementRatio { damping_ratio } => {
+                c.non_negative("riser.damping_ratio", damping_ratio, "-")
+            }
+            AxialDamping::Material { axial_damping } => {
+                c.non_negative("riser.axial_damping", axial_damping, "N s")
+            }
+            AxialDamping::Rayleigh {
+                stiffness_coefficient,
+            } => c.non_negative("riser.rayleigh_stiffness", stiffness_coefficient, "s"),
+        }
         c.non_negative("riser.drag_coefficient", r.drag_coefficient, "-");
         c.non_negative(
             "riser.added_mass_coefficient",

@@ -210,7 +210,7 @@ pub fn slug_participation(case: &Case, pos: &[Vec2], modes: &Modes) -> Option<Ve
         }
     }
     let r = &case.riser;
-    let l0 = r.element_length();
+    let l0 = slug_system.unstretched();
     let omega = 2.0 * std::f64::consts::PI * f_slug;
     let mut out: Vec<Participation> = modes
         .shapes
@@ -228,7 +228,7 @@ pub fn slug_participation(case: &Case, pos: &[Vec2], modes: &Modes) -> Option<Ve
             let axial = (0..n)
                 .map(|j| {
                     let t = (pos[j + 1] - pos[j]) * (1.0 / (pos[j + 1] - pos[j]).norm());
-                    (r.axial_stiffness / l0 * t.dot(shape[j + 1] - shape[j]) * norm).abs()
+                    (r.axial_stiffness / l0[j] * t.dot(shape[j + 1] - shape[j]) * norm).abs()
                 })
                 .fold(0.0, f64::max);
             let wn = 2.0 * std::f64::consts::PI * modes.frequencies[mode];

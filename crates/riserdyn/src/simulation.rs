@@ -16,7 +16,7 @@ use crate::integrate::{IntegrationError, Integrator, OdeSystem, Statistics};
 use crate::loads::axial::{external_pressure, strain_for_effective_tension, PressureTerms};
 use crate::loads::contents::InternalFlow;
 use crate::loads::weight::submerged_weight_per_length;
-use crate::model::{Case, Contents, Integrator as IntegratorChoice, SlugModel, Start};
+use crate::model::{Case, Contents, Integrator as IntegratorChoice, Mesh, SlugModel, Start};
 use crate::output::{RecordError, Recorder, Sample};
 use crate::statics::{solve_statics, StaticSolution, StaticsError, StaticsOptions};
 use crate::vec2::Vec2;
@@ -170,7 +170,7 @@ impl OdeSystem for RiserOde<'_> {
 /// initial shape during a slug period. A warning, not an error: a pipe may run below the
 /// external pressure (collapse is a design check, not a limit of the model); the paper
 /// chose its inlet margin to avoid it.
-fn pressure_warning(system: &RiserSystem, initial: &[Vec2], l0: f64) -> Option<String> {
+fn pressure_warning(system: &RiserSystem, initial: &[Vec2], arc_lengths: &[f64]) -> Option<String> {
     let flow = system.flow()?;
     let (margin, j, t) = flow.least_pressure_margin(initial);
     (margin < 0.0).then(|| {
@@ -180,16 +180,18 @@ fn pressure_warning(system: &RiserSystem, initial: &[Vec2], l0: f64) -> Option<S
              the run goes on (the model holds), but the pipe would be under net external pressure there",
             flow.flow().inlet_overpressure,
             -margin,
-            (j as f64 + 0.5) * l0,
+            0.5 * (arc_lengths[j] + arc_lengths[j + 1]),
             0.5 * (initial[j].y + initial[j + 1].y)
         )
     })
 }
 
-/// A warning when the slug wavelength is shorter than two elements: each element then
-/// integrates the density wave exactly, but the discrete riser sees it sampled once per
-/// element, an aliased pattern of longer wavelength (docs/model.md, "Natural modes").
-/// The paper's own riser (17.5 m elements, 2.44-10.5 m slugs) is such a case.
+/// A warning when the slug wavelength is shorter than two of the longest elements:
+/// each element then integrates the density wave exactly, but the discrete riser sees
+/// it sampled once per element, an aliased pattern of longer wavelength (docs/model.md,
+/// "Natural modes"; MODEL-NOTES 6.2). The paper's own riser (17.5 m elements,
+/// 2.44-10.5 m slugs) is such a case. The warning names what would resolve it: the
+/// element count of a uniform mesh, or the sections whose elements are too long.
 fn resolution_warning(case: &Case) -> Option<String> {
     let Contents::Slug { model, .. } = &case.contents else {
         return None;
@@ -200,14 +202,31 @@ fn resolution_warning(case: &Case) -> Option<String> {
             ("contents.slug_wavelength_min", *wavelength_min)
         }
     };
-    let l0 = case.riser.element_length();
-    (shortest < 2.0 * l0).then(|| {
-        let needed = (case.riser.length / (0.5 * shortest)).ceil();
+    let r = &case.riser;
+    let longest = r.element_lengths().into_iter().fold(0.0, f64::max);
+    let half = 0.5 * shortest;
+    (longest > half).then(|| {
+        let remedy = match &r.mesh {
+            Mesh::Uniform { elements } => format!(
+                "riser.elements = {elements}; riser.elements >= {} would resolve it",
+                (r.length / half).ceil()
+            ),
+            Mesh::Sections(sections) => {
+                let coarse: Vec<String> = sections
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, s)| s.length / s.elements() as f64 > half)
+                    .map(|(i, _)| format!("riser.sections[{i}]"))
+                    .collect();
+                format!(
+                    "element_length <= {half} m in {} would resolve it",
+                    coarse.join(", ")
+                )
+            }
+        };
         format!(
-            "{key} = {shortest} m is shorter than two elements (riser.elements = {} gives {l0:.2} m): \
-             the riser sees the density wave aliased, not resolved; riser.elements >= {needed} \
-             would resolve it",
-            case.riser.elements
+            "{key} = {shortest} m is shorter than two elements (the longest element is \
+             {longest:.2} m): the riser sees the density wave aliased, not resolved; {remedy}"
         )
     })
 }
@@ -276,7 +295,8 @@ impl Simulation {
             seabed: case.seabed.as_ref().map(|b| -b.depth),
             strain: &strain,
         })?;
-        let mut initial = catenary.nodes(r.elements);
+        let arc_lengths = r.node_arc_lengths();
+        let mut initial = catenary.nodes(&arc_lengths);
         let statics = match case.simulation.start {
             Start::Catenary => None,
             Start::Static => {
@@ -286,7 +306,7 @@ impl Simulation {
             }
         };
         let system = RiserSystem::new(case, &initial);
-        let warnings = pressure_warning(&system, &initial, r.element_length())
+        let warnings = pressure_warning(&system, &initial, &arc_lengths)
             .into_iter()
             .chain(resolution_warning(case))
             .collect();
@@ -359,10 +379,7 @@ impl Simulation {
 
     /// Unstretched arc length of each node from the lower pin, m.
     pub fn arc_lengths(&self) -> Vec<f64> {
-        let l0 = self.case.riser.element_length();
-        (0..=self.case.riser.elements)
-            .map(|i| i as f64 * l0)
-            .collect()
+        self.case.riser.node_arc_lengths()
     }
 
     /// The output times, s.
@@ -375,14 +392,15 @@ impl Simulation {
 
     /// Nominal step of the fixed-step integrator, s: the case's, or `courant` times the
     /// smaller of the RK4 stability limit of the damped axial chain ([`stable_step`],
-    /// ω_max bounded by [`RiserSystem::max_frequency_bound`]) and RK4's real-axis limit
+    /// ω_max bounded by [`RiserSystem::max_frequency_bound`], the damping ratio the
+    /// largest of the elements', [`RiserSystem::damping_ratio_max`]) and RK4's real-axis limit
     /// over the seabed friction's decay rate ([`RiserSystem::seabed_damping_rate`]).
     pub fn fixed_time_step(&self) -> Option<f64> {
         match self.case.simulation.integrator {
             IntegratorChoice::Rk4 { time_step, courant } => Some(time_step.unwrap_or_else(|| {
                 let oscillatory = stable_step(
                     self.system.max_frequency_bound(),
-                    self.case.riser.damping_ratio,
+                    self.system.damping_ratio_max(),
                 );
                 let rate = self.system.seabed_damping_rate();
                 let decay = if rate > 0.0 {

@@ -105,7 +105,9 @@ pub fn solve_statics(
     let case = static_case(case);
     let system = RiserSystem::new(&case, start);
     let n = system.elements();
-    let l0 = case.riser.element_length();
+    // Per free node, a quarter of its shorter element: the largest move of a step.
+    let l0 = system.unstretched();
+    let move_limit: Vec<f64> = (1..n).map(|i| 0.25 * l0[i - 1].min(l0[i])).collect();
     let mut ws = Workspace::new(n);
     let mut pos = start.to_vec();
     let (mut f, mut worst, mut node) = residual(&system, &pos, &mut ws);
@@ -126,13 +128,12 @@ pub fn solve_statics(
         let rhs = Mat::from_fn(m, 1, |i, _| f[i]);
         let delta = a.partial_piv_lu().solve(&rhs);
         let mut step: Vec<f64> = (0..m).map(|i| delta[(i, 0)]).collect();
-        // Limit the largest nodal move to a quarter element.
-        let largest = (0..m / 2)
-            .map(|i| step[2 * i].hypot(step[2 * i + 1]))
-            .fold(0.0, f64::max);
-        if largest > 0.25 * l0 {
-            let s = 0.25 * l0 / largest;
-            step.iter_mut().for_each(|v| *v *= s);
+        // Limit each nodal move to a quarter of the node's shorter element.
+        let shrink = (0..m / 2)
+            .map(|i| move_limit[i] / step[2 * i].hypot(step[2 * i + 1]))
+            .fold(1.0, f64::min);
+        if shrink < 1.0 {
+            step.iter_mut().for_each(|v| *v *= shrink);
         }
         // Backtracking on the residual's 2-norm.
         let f_norm = norm2(&f);

@@ -15,14 +15,14 @@ fn beam_case(elements: usize, q: f64, length: f64) -> Case {
     let area = std::f64::consts::PI * d * d / 4.0;
     case.riser = Riser {
         length,
-        elements,
+        mesh: Mesh::Uniform { elements },
         outer_diameter: d,
         inner_diameter: 0.05,
         mass_per_length: 1000.0 * area + q / 9.81,
         axial_stiffness: 1.0,
         bending_stiffness: 1.0e4,
         poisson_ratio: 0.5,
-        damping_ratio: 0.0,
+        damping: AxialDamping::ElementRatio { damping_ratio: 0.0 },
         drag_coefficient: 1.0,
         added_mass_coefficient: 1.0,
     };

@@ -9,10 +9,11 @@ use riserdyn::output::MemoryRecorder;
 use riserdyn::{Simulation, Vec2};
 
 /// Kinetic plus potential energy (J) of a sample: ½ m v² (no added mass in this test),
-/// ½ EA ε² L0 per element, ½ EJ φ² / l per interior node, and w l y per node.
+/// ½ EA ε² L0 per element, ½ EJ φ² / l per interior node, and w L0 (y_j + y_j+1) / 2
+/// per element.
 fn energy(case: &Case, sim: &Simulation, pos: &[Vec2], vel: &[Vec2]) -> f64 {
     let r = &case.riser;
-    let l0 = r.element_length();
+    let l0 = sim.system().unstretched();
     let masses = sim.system().node_mass();
     let w = sim.system().effective_weight_per_length();
     let kinetic: f64 = vel
@@ -21,18 +22,17 @@ fn energy(case: &Case, sim: &Simulation, pos: &[Vec2], vel: &[Vec2]) -> f64 {
         .map(|(v, m)| 0.5 * m * v.dot(*v))
         .sum();
     let mut potential = 0.0;
-    for j in 0..r.elements {
-        let eps = ((pos[j + 1] - pos[j]).norm() - l0) / l0;
-        potential += 0.5 * r.axial_stiffness * eps * eps * l0;
+    for j in 0..r.element_count() {
+        let eps = ((pos[j + 1] - pos[j]).norm() - l0[j]) / l0[j];
+        potential += 0.5 * r.axial_stiffness * eps * eps * l0[j];
     }
-    for m in 1..r.elements {
+    for m in 1..r.element_count() {
         let (a, b) = (pos[m] - pos[m - 1], pos[m + 1] - pos[m]);
         let phi = a.cross(b).atan2(a.dot(b));
-        potential += 0.5 * r.bending_stiffness * phi * phi / l0;
+        potential += 0.5 * r.bending_stiffness * phi * phi / (0.5 * (l0[m - 1] + l0[m]));
     }
-    for (i, p) in pos.iter().enumerate() {
-        let share = if i == 0 || i == r.elements { 0.5 } else { 1.0 };
-        potential += w * share * l0 * p.y;
+    for (j, l) in l0.iter().enumerate() {
+        potential += w * 0.5 * l * (pos[j].y + pos[j + 1].y);
     }
     kinetic + potential
 }
@@ -41,7 +41,7 @@ fn energy(case: &Case, sim: &Simulation, pos: &[Vec2], vel: &[Vec2]) -> f64 {
 fn free_vibration_conserves_energy() {
     let mut case = common::paper_case();
     case.waves = None;
-    case.riser.damping_ratio = 0.0;
+    case.riser.damping = AxialDamping::ElementRatio { damping_ratio: 0.0 };
     case.riser.drag_coefficient = 0.0;
     case.riser.added_mass_coefficient = 0.0;
     case.simulation.duration = 60.0;
@@ -54,7 +54,7 @@ fn free_vibration_conserves_energy() {
     let mut sim = Simulation::new(&case).unwrap();
     // A smooth transverse deflection of 2 m amplitude.
     let mut p = sim.initial_positions().to_vec();
-    let n = case.riser.elements;
+    let n = case.riser.element_count();
     let base = p.clone();
     for i in 1..n {
         let t = (base[i + 1] - base[i - 1]) * (1.0 / (base[i + 1] - base[i - 1]).norm());
@@ -90,9 +90,11 @@ fn structural_damping_decays_the_axial_vibration_at_its_ratio() {
     // element and shortens the other. Stiffness 2 k cos²α, damping 2 c cos²α, mass m:
     // ζ = c cos α / sqrt(2 k m) = √2 ξ cos α with c = 2 ξ sqrt(k m).
     let mut case = common::paper_case();
-    case.riser.elements = 2;
+    case.riser.mesh = Mesh::Uniform { elements: 2 };
     case.riser.length = 100.5;
-    case.riser.damping_ratio = 0.05;
+    case.riser.damping = AxialDamping::ElementRatio {
+        damping_ratio: 0.05,
+    };
     case.riser.drag_coefficient = 0.0;
     case.riser.added_mass_coefficient = 0.0;
     case.riser.bending_stiffness = 0.0;

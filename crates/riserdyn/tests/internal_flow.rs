@@ -19,7 +19,7 @@ fn inner_area() -> f64 {
 /// Evaluates every load on the initial shape at time `t`, velocities zero.
 fn evaluate(case: &Case, t: f64) -> (Simulation, Workspace) {
     let sim = Simulation::new(case).unwrap();
-    let mut ws = Workspace::new(case.riser.elements);
+    let mut ws = Workspace::new(case.riser.element_count());
     let pos = sim.initial_positions().to_vec();
     sim.system()
         .evaluate(t, &pos, &vec![Vec2::ZERO; pos.len()], &mut ws);
@@ -243,7 +243,7 @@ fn coriolis_force_is_twice_the_mass_flux_times_the_rotation_rate() {
     case.ends.bottom = Vec2::new(0.0, -100.0);
     case.ends.top = Vec2::new(span, -100.0);
     case.riser.length = span * (1.0 + 1e-9);
-    case.riser.elements = n;
+    case.riser.mesh = Mesh::Uniform { elements: n };
     case.waves = None;
     let positions: Vec<Vec2> = (0..=n)
         .map(|i| Vec2::new(span * i as f64 / n as f64, -100.0))
@@ -294,6 +294,30 @@ fn slugs_shorter_than_two_elements_give_a_resolution_warning() {
     assert!(warned(&case), "5.12 m slugs on 17.5 m elements");
     case.contents = slug(40.0);
     assert!(!warned(&case), "40 m slugs on 17.5 m elements are resolved");
+    // A graded mesh: the warning names the longest element and the sections too coarse.
+    case.contents = slug(10.5);
+    let section = |length, element_length| Section {
+        length,
+        element_length,
+    };
+    case.riser.mesh = Mesh::Sections(vec![
+        section(300.0, 17.5),
+        section(100.0, 5.0),
+        section(1000.0, 20.0),
+    ]);
+    let sim = Simulation::new(&case).unwrap();
+    let w = sim
+        .warnings()
+        .iter()
+        .find(|w| w.contains("aliased"))
+        .expect("warned");
+    assert!(w.contains("the longest element is 20.00 m"), "{w}");
+    assert!(
+        w.contains("element_length <= 5.25 m in riser.sections[0], riser.sections[2]"),
+        "{w}"
+    );
+    case.riser.mesh = Mesh::Sections(vec![section(1400.0, 5.0)]);
+    assert!(!warned(&case), "10.5 m slugs on 5 m elements are resolved");
 }
 
 #[test]

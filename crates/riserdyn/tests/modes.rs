@@ -13,7 +13,7 @@ use riserdyn::{Simulation, Vec2};
 fn straight(elements: usize, length: f64, ej: f64) -> (Case, Vec<Vec2>) {
     let mut case = common::paper_case();
     let area = std::f64::consts::PI * 0.396_f64.powi(2) / 4.0;
-    case.riser.elements = elements;
+    case.riser.mesh = Mesh::Uniform { elements };
     case.riser.length = length;
     case.riser.axial_stiffness = 1e7;
     case.riser.bending_stiffness = ej;
@@ -76,7 +76,7 @@ fn pinned_beam_frequencies() {
 fn free_decay_oscillates_at_the_first_natural_frequency() {
     let mut case = common::paper_case();
     case.waves = None;
-    case.riser.damping_ratio = 0.0;
+    case.riser.damping = AxialDamping::ElementRatio { damping_ratio: 0.0 };
     case.riser.drag_coefficient = 0.0;
     case.simulation.duration = 200.0;
     case.simulation.output_interval = 0.1;

@@ -11,7 +11,7 @@ fn end_forces(case: &Case, pos: &[riserdyn::Vec2]) -> (f64, f64, f64) {
     // Pin reactions at rest: minus the total load on each end node.
     let c = riserdyn::statics::static_case(case);
     let system = riserdyn::assembly::RiserSystem::new(&c, pos);
-    let n = c.riser.elements;
+    let n = c.riser.element_count();
     let mut ws = riserdyn::assembly::Workspace::new(n);
     system.evaluate(0.0, pos, &vec![riserdyn::Vec2::ZERO; n + 1], &mut ws);
     (ws.force[n].norm(), ws.force[0].norm(), -ws.force[n].x)

@@ -76,7 +76,7 @@ fn laid_run_keeps_the_catenary_touchdown() {
     case.seabed = Some(paper_seabed());
     let (sim, rec) = settle(&case);
     let cat = sim.catenary();
-    let l0 = case.riser.element_length();
+    let arc = sim.arc_lengths();
     let last = rec.positions.last().unwrap();
     // Touchdown: the first node from the bottom that is clear of the seabed (no
     // penetration), less half an element.
@@ -85,13 +85,13 @@ fn laid_run_keeps_the_catenary_touchdown() {
         .iter()
         .position(|p| p.y > seabed + 1e-6 && p.x > 1.0)
         .unwrap();
-    let touchdown = (first_free as f64 - 0.5) * l0;
+    let touchdown = 0.5 * (arc[first_free - 1] + arc[first_free]);
     eprintln!(
         "touchdown {touchdown:.1} m, catenary laid length {:.1} m",
         cat.laid_length()
     );
     assert!(
-        (touchdown - cat.laid_length()).abs() < l0,
+        (touchdown - cat.laid_length()).abs() < arc[first_free] - arc[first_free - 1],
         "touchdown {touchdown} m vs catenary {} m",
         cat.laid_length()
     );

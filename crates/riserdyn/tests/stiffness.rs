@@ -9,7 +9,7 @@ use riserdyn::{Simulation, Vec2};
 
 fn case(poisson_ratio: f64, seabed: bool, contents: bool) -> Case {
     let mut c = common::paper_case();
-    c.riser.elements = 12;
+    c.riser.mesh = Mesh::Uniform { elements: 12 };
     c.riser.poisson_ratio = poisson_ratio;
     c.waves = None;
     if seabed {

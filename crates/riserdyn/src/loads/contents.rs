@@ -175,7 +175,8 @@ enum Wave {
     /// No density wave (constant density).
     None,
     /// One wave number; sin, cos of k s at each node and midpoint precomputed
-    /// (start, mid, end of element j at `2j`, `2j+1`, `2j+2`).
+    /// (start, mid, end of element j at `2j`, `2j+1`, `2j+2`, s the unstretched arc
+    /// length of the mesh).
     Constant {
         k: f64,
         omega: f64,
@@ -207,8 +208,10 @@ pub struct InternalFlow {
     water_density: f64,
     /// Head loss per unit length J, m/m.
     head_loss: f64,
-    /// Unstretched element length, m.
-    unstretched: f64,
+    /// Unstretched element lengths, m.
+    unstretched: Vec<f64>,
+    /// Unstretched arc length of each node from the lower pin, m.
+    arc_length: Vec<f64>,
     wave: Wave,
 }
 
@@ -223,7 +226,7 @@ impl InternalFlow {
         gravity: f64,
     ) -> Option<Self> {
         let flow = contents.flow()?.clone();
-        let (n, l0) = (riser.elements, riser.element_length());
+        let (l0, arc) = (riser.element_lengths(), riser.node_arc_lengths());
         let wave = match contents {
             Contents::None => return None,
             Contents::Steady { .. } => Wave::None,
@@ -232,8 +235,12 @@ impl InternalFlow {
                 ..
             } => {
                 let k = 2.0 * std::f64::consts::PI / wavelength;
-                let (sin_ks, cos_ks) = (0..=2 * n)
-                    .map(|h| (k * 0.5 * h as f64 * l0).sin_cos())
+                // Each node, then the midpoint of the element it starts.
+                let (sin_ks, cos_ks) = arc
+                    .iter()
+                    .zip(l0.iter().map(Some).chain([None]))
+                    .flat_map(|(&s, l)| std::iter::once(s).chain(l.map(|l| s + 0.5 * l)))
+                    .map(|s| (k * s).sin_cos())
                     .unzip();
                 Wave::Constant {
                     k,
@@ -270,6 +277,7 @@ impl InternalFlow {
             gravity,
             water_density,
             unstretched: l0,
+            arc_length: arc,
             wave,
         })
     }
@@ -473,7 +481,8 @@ impl InternalFlow {
                 reference,
             } => {
                 let tangent = &tangent[..n];
-                let (l0, (th_min, th_max)) = (self.unstretched, (*theta_min, *theta_max));
+                let (l0, arc) = (&self.unstretched[..n], &self.arc_length[..n]);
+                let (th_min, th_max) = (*theta_min, *theta_max);
                 // Eq. 28 as L_s = (θ − θ_max) · slope + L_s_min: one division per call.
                 let slope = (l_max - l_min) / (th_min - th_max);
                 let phases = |lo: usize, block: &mut [Phases]| {
@@ -490,9 +499,9 @@ impl InternalFlow {
                     // Stage 2: the start's phase, then the midpoint and end by rotating
                     // through half an element, k L0 / 2: two sin_cos instead of three.
                     for (j, p) in (lo..).zip(block.iter_mut()) {
-                        let (k, s0) = (p.k, j as f64 * l0);
+                        let (k, s0) = (p.k, arc[j]);
                         let (sin0, cos0) = sin_cos(k * s0 - k * velocity * t);
-                        let (sin_d, cos_d) = sin_cos(0.5 * k * l0);
+                        let (sin_d, cos_d) = sin_cos(0.5 * k * l0[j]);
                         let (sin1, cos1) =
                             (sin0 * cos_d + cos0 * sin_d, cos0 * cos_d - sin0 * sin_d);
                         let (sin2, cos2) =
@@ -518,9 +527,9 @@ impl InternalFlow {
         phases: Option<impl Fn(usize, &mut [Phases])>,
     ) {
         let n = out.len();
-        let (pos, length) = (&pos[..=n], &length[..n]);
-        let (g, ai, l0) = (self.gravity, self.inner_area, self.unstretched);
-        let (inv_g, inv_l0) = (1.0 / g, 1.0 / l0);
+        let (pos, length, l0) = (&pos[..=n], &length[..n], &self.unstretched[..n]);
+        let (g, ai) = (self.gravity, self.inner_area);
+        let inv_g = 1.0 / g;
         let (rho_m, rho_f) = (self.mean_density, self.amplitude);
         let mass_flux = rho_m * self.flow.velocity;
         // From the top down, a block at a time: density, weight, and the fluctuating
@@ -549,8 +558,8 @@ impl InternalFlow {
                     }
                 };
                 // dy/ds is constant on an element (s unstretched).
-                let dy_ds = (pos[j + 1].y - pos[j].y) * inv_l0;
-                let weight = g * ai * (rho_m * l0 + fluctuation);
+                let dy_ds = (pos[j + 1].y - pos[j].y) / l0[j];
+                let weight = g * ai * (rho_m * l0[j] + fluctuation);
                 out[j] = ContentsState {
                     pressure: above + g * dy_ds * upper_half,
                     density,
@@ -584,7 +593,7 @@ impl InternalFlow {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{Contents, Flow, Riser, SlugModel};
+    use crate::model::{AxialDamping, Contents, Flow, Mesh, Riser, SlugModel};
 
     /// Unit vector at direction angle `a` (rad).
     fn unit(a: f64) -> Vec2 {
@@ -636,14 +645,14 @@ mod tests {
         };
         let riser = Riser {
             length: 1400.0,
-            elements: 80,
+            mesh: Mesh::Uniform { elements: 80 },
             outer_diameter: 0.396,
             inner_diameter: 0.305,
             mass_per_length: 165.0,
             axial_stiffness: 5e8,
             bending_stiffness: 1.208e5,
             poisson_ratio: 0.5,
-            damping_ratio: 0.2,
+            damping: AxialDamping::ElementRatio { damping_ratio: 0.2 },
             drag_coefficient: 1.0,
             added_mass_coefficient: 1.0,
         };

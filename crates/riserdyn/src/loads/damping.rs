@@ -13,6 +13,26 @@ pub fn damping_coefficient(
     2.0 * damping_ratio * (axial_stiffness / unstretched * mass).sqrt()
 }
 
+/// Damping coefficient of an element, N s/m, from a material coefficient c_a (N s) of
+/// the damping tension c_a dε/dt (MoorDyn's BA): the strain rate of an element of
+/// unstretched length l (m) is its elongation rate over l, so c = c_a / l
+/// (docs/model.md, "Structural damping").
+pub fn material_damping_coefficient(axial_damping: f64, unstretched: f64) -> f64 {
+    axial_damping / unstretched
+}
+
+/// Critical damping ratio c / (2 sqrt(k m)) of an element of coefficient c (N s/m),
+/// k = EA / L0 (EA in N, L0 in m) and mass m (kg): the inverse of
+/// [`damping_coefficient`].
+pub fn equivalent_damping_ratio(
+    coefficient: f64,
+    axial_stiffness: f64,
+    unstretched: f64,
+    mass: f64,
+) -> f64 {
+    coefficient / (2.0 * (axial_stiffness / unstretched * mass).sqrt())
+}
+
 /// Damping force along the element, N, acting like a tension: c times the rate of
 /// elongation (m/s), (v_end − v_start) · t. Eq. 21.
 pub fn damping_tension(coefficient: f64, elongation_rate: f64) -> f64 {
@@ -30,5 +50,11 @@ mod tests {
         let c = damping_coefficient(1.0, k * 2.0, 2.0, m);
         assert!((c - 2.0 * (k * m).sqrt()).abs() < 1e-9);
         assert_eq!(damping_tension(c, 0.0), 0.0);
+        assert!((equivalent_damping_ratio(c, k * 2.0, 2.0, m) - 1.0).abs() < 1e-12);
+        // c_a = 2 ξ l sqrt(EA m_l) (MODEL-NOTES 6.3) gives the same element coefficient.
+        let (ea, l, m_l, xi): (f64, f64, f64, f64) = (5e8, 17.5, 165.0, 0.2);
+        let c_a = 2.0 * xi * l * (ea * m_l).sqrt();
+        let c = damping_coefficient(xi, ea, l, m_l * l);
+        assert!((material_damping_coefficient(c_a, l) - c).abs() < 1e-9 * c);
     }
 }
