@@ -221,10 +221,14 @@ def moordyn_input(case: dict, s: MoorDynSettings) -> str:
     * Diam = outer diameter D_e (MoorDyn uses it for buoyancy, drag and added mass,
       as riserdyn uses D_e and A_e); Mass/m = structural mass per length (no contents);
     * EA = axial stiffness; EI = bending stiffness;
-    * BA/-zeta = -2 * damping_ratio: MoorDyn's damping ratio zeta gives the element
-      dashpot c = zeta * sqrt(EA * m') (its BA = zeta * l0 * sqrt(EA m') in N s, on the
-      strain rate), riserdyn's c = 2 xi sqrt(k m) = 2 xi sqrt(EA m') with
-      k = EA / L0 and m = m' L0;
+    * BA/-zeta = -2 * damping_ratio (damping = "element-ratio"): MoorDyn's damping
+      ratio zeta gives the element dashpot c = zeta * sqrt(EA * m') (its BA = zeta * l0
+      * sqrt(EA m') in N s, on the strain rate), riserdyn's c = 2 xi sqrt(k m) =
+      2 xi sqrt(EA m') with k = EA / L0 and m = m' L0; BA = axial_damping (c_a, N s)
+      for damping = "material", BA = rayleigh_stiffness * EA for "rayleigh"
+      (docs/model.md, "Structural damping");
+    * the mesh: riser.elements equal segments (MoorDyn's NumSegs; riser.sections has
+      no MoorDyn equivalent here);
     * Cd = drag_coefficient, Ca = added_mass_coefficient (normal); CdAx = CaAx = 0;
     * seabed: WtrDpth = seabed depth, kBot = normal_stiffness (N/m^3 = Pa/m), cBot =
       normal_damping, FrictionCoefficient = friction_coefficient (the suite's cases use
@@ -233,6 +237,14 @@ def moordyn_input(case: dict, s: MoorDynSettings) -> str:
     * bottom pin: a Fixed point, or Coupled if it moves; top pin: a Coupled point.
     """
     r = case["riser"]
+    if "elements" not in r:
+        raise ValueError("the MoorDyn comparison needs riser.elements equal segments")
+    damping = r.get("damping", "element-ratio")
+    ba = {
+        "element-ratio": lambda: -2.0 * r["damping_ratio"],
+        "material": lambda: r["axial_damping"],
+        "rayleigh": lambda: r["rayleigh_stiffness"] * r["axial_stiffness"],
+    }[damping]()
     if case.get("contents", {}).get("model", "none") != "none":
         raise ValueError("the MoorDyn comparison is for the riser without contents")
     if abs(r.get("poisson_ratio", 0.5) - 0.5) > 1e-12:
@@ -257,7 +269,7 @@ riserdyn validation: {case.get('name', 'case')} (written by validation/common.py
 ---------------------- LINE TYPES ----------------------------------------------------------------------
 TypeName   Diam    Mass/m     EA     BA/-zeta    EI         Cd     Ca     CdAx    CaAx
 (name)     (m)     (kg/m)     (N)    (N-s/-)     (N-m^2)    (-)    (-)    (-)     (-)
-riser  {r['outer_diameter']!r}  {r['mass_per_length']!r}  {r['axial_stiffness']!r}  {-2.0 * r['damping_ratio']!r}  {r['bending_stiffness']!r}  {r['drag_coefficient']!r}  {r['added_mass_coefficient']!r}  0.0  0.0
+riser  {r['outer_diameter']!r}  {r['mass_per_length']!r}  {r['axial_stiffness']!r}  {ba!r}  {r['bending_stiffness']!r}  {r['drag_coefficient']!r}  {r['added_mass_coefficient']!r}  0.0  0.0
 ---------------------- POINTS ---------------------------------------
 ID   Attachment  X       Y     Z      Mass   Volume  CdA    Ca
 (#)   (word/ID) (m)     (m)   (m)    (kg)   (m^3)   (m^2)  (-)
