@@ -122,3 +122,21 @@ fn refining_only_around_the_touchdown_matches_a_uniformly_fine_mesh() {
     eprintln!("peak moment near the touchdown {mg:.2} vs {mf:.2} N m");
     assert!(mf > 0.0 && (mg / mf - 1.0).abs() < 0.01);
 }
+
+#[test]
+fn a_case_built_in_code_has_its_sections_checked() {
+    let mut case = paper_case();
+    case.riser.mesh = sections(&[(1000.0, 17.5), (399.0, 0.0)]);
+    let problems = case.validate().unwrap_err();
+    let keys: Vec<&str> = problems.iter().map(|p| p.key.as_str()).collect();
+    assert_eq!(keys, ["riser.sections[1].element_length", "riser.sections"]);
+    assert!(problems[1].value.contains("1399"), "{:?}", problems[1]);
+    case.riser.mesh = Mesh::Sections(Vec::new());
+    assert!(Simulation::new(&case).is_err());
+    // 1.1 / 0.1 is 11.000000000000002 in floating point: 11 elements, not 12.
+    let s = Section {
+        length: 1.1,
+        element_length: 0.1,
+    };
+    assert_eq!(s.elements(), 11);
+}
