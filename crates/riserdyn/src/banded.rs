@@ -93,6 +93,7 @@ impl BandMatrix {
         let mut lu = BandLu {
             m: self.clone(),
             pivot: vec![0; self.n],
+            inverse_diagonal: vec![0.0; self.n],
         };
         lu.factorize_in_place()?;
         Ok(lu)
@@ -104,6 +105,8 @@ impl BandMatrix {
 pub struct BandLu {
     m: BandMatrix,
     pivot: Vec<usize>,
+    /// 1 / U_ii: a multiplication in the back substitution, off its dependency chain.
+    inverse_diagonal: Vec<f64>,
 }
 
 impl BandLu {
@@ -141,6 +144,7 @@ impl BandLu {
                 }
             }
             let inv = 1.0 / a[at(k, k)];
+            self.inverse_diagonal[k] = inv;
             for r in (k + 1)..=last_row {
                 let l = a[at(r, k)] * inv;
                 a[at(r, k)] = l;
@@ -159,25 +163,31 @@ impl BandLu {
         let (n, kl, ku) = (self.m.n, self.m.kl, self.m.ku);
         let w = self.m.width();
         let a = &self.m.a;
-        let at = |i: usize, j: usize| i * w + (j + kl - i);
+        // L: the multipliers of column k sit in rows k + 1 ..= k + kl, at stride w − 1.
         for k in 0..n {
             b.swap(k, self.pivot[k]);
             let bk = b[k];
             if bk != 0.0 {
-                for (r, br) in b
-                    .iter_mut()
-                    .enumerate()
-                    .take((k + kl).min(n - 1) + 1)
-                    .skip(k + 1)
-                {
-                    *br -= a[at(r, k)] * bk;
+                let last = (k + kl).min(n - 1);
+                let mut at = (k + 1) * w + kl - 1;
+                for br in &mut b[k + 1..=last] {
+                    *br -= a[at] * bk;
+                    at += w - 1;
                 }
             }
         }
+        // U: row i holds columns i ..= i + kl + ku contiguously from i w + kl.
         for i in (0..n).rev() {
             let last = (i + kl + ku).min(n - 1);
-            let s: f64 = ((i + 1)..=last).map(|j| a[at(i, j)] * b[j]).sum();
-            b[i] = (b[i] - s) / a[at(i, i)];
+            let row = &a[i * w + kl..=i * w + kl + (last - i)];
+            // Farthest columns first: the term of b[i + 1], solved just before, comes
+            // last, so the sum's dependency chain from one row to the next stays short.
+            let s: f64 = row[1..]
+                .iter()
+                .zip(&b[i + 1..=last])
+                .rev()
+                .fold(0.0, |acc, (u, x)| acc + u * x);
+            b[i] = (b[i] - s) * self.inverse_diagonal[i];
         }
     }
 }
