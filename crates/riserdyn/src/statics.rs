@@ -9,12 +9,9 @@
 //! equilibrium (with friction the static state of a laid line is not unique; the
 //! frictionless one is the usual reference, as in OrcaFlex's and MoorDyn's statics).
 
-use faer::linalg::solvers::Solve;
-use faer::Mat;
-
 use crate::assembly::{RiserSystem, Workspace};
 use crate::model::{Case, Contents};
-use crate::stiffness::{free_dofs, tangent_stiffness};
+use crate::stiffness::free_tangent_stiffness;
 use crate::vec2::Vec2;
 
 /// Settings of the static solver.
@@ -111,9 +108,10 @@ pub fn solve_statics(
     let mut ws = Workspace::new(n);
     let mut pos = start.to_vec();
     let (mut f, mut worst, mut node) = residual(&system, &pos, &mut ws);
-    let dofs = free_dofs(n);
     let mut step_cuts = 0;
+    let mut iterations = 0;
     for iteration in 0..options.max_iterations {
+        iterations = iteration;
         if worst < options.tolerance {
             return Ok(StaticSolution {
                 positions: pos,
@@ -122,12 +120,15 @@ pub fn solve_statics(
                 step_cuts,
             });
         }
-        let k = tangent_stiffness(&system, &pos, 0.0).restrict(&dofs);
-        let m = dofs.len();
-        let a = Mat::from_fn(m, m, |i, j| k.get(i, j));
-        let rhs = Mat::from_fn(m, 1, |i, _| f[i]);
-        let delta = a.partial_piv_lu().solve(&rhs);
-        let mut step: Vec<f64> = (0..m).map(|i| delta[(i, 0)]).collect();
+        // K Δ = F: the band LU of the free nodes' tangent stiffness.
+        let Ok(lu) = free_tangent_stiffness(&system, &pos, 0.0).factorize() else {
+            // A singular tangent (a slack riser with no bending stiffness): no step.
+            break;
+        };
+        iterations = iteration + 1;
+        let mut step = f.clone();
+        lu.solve_in_place(&mut step);
+        let m = step.len();
         // Limit each nodal move to a quarter of the node's shorter element.
         let shrink = (0..m / 2)
             .map(|i| move_limit[i] / step[2 * i].hypot(step[2 * i + 1]))
@@ -161,7 +162,7 @@ pub fn solve_statics(
         });
     }
     Err(StaticsError {
-        iterations: options.max_iterations,
+        iterations,
         residual: worst,
         node,
     })

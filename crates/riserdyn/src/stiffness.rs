@@ -285,6 +285,27 @@ pub fn tangent_stiffness(system: &RiserSystem, pos: &[Vec2], t: f64) -> Dense {
     k
 }
 
+/// The tangent stiffness (N/m) of the free nodes of `system` at rest in the
+/// configuration `pos` (m) at time `t` (s), as a band matrix ([`FreeNodes`]): what
+/// statics factorises, in O(N) rather than the dense matrix's O(N³).
+pub fn free_tangent_stiffness(system: &RiserSystem, pos: &[Vec2], t: f64) -> BandMatrix {
+    let n = system.elements();
+    let mut ws = Workspace::new(n);
+    let rest = vec![Vec2::ZERO; n + 1];
+    system.evaluate(t, pos, &rest, &mut ws);
+    let mut k = BandMatrix::zeros(2 * (n - 1), FREE_NODE_BANDWIDTH, FREE_NODE_BANDWIDTH);
+    let weights = TangentWeights {
+        stiffness: 1.0,
+        damping: 0.0,
+    };
+    let mut sink = FreeNodes {
+        matrix: &mut k,
+        elements: n,
+    };
+    add_tangent(system, t, pos, &rest, &ws, weights, &mut sink);
+    k
+}
+
 /// Indices of the free degrees of freedom (interior nodes) in the full numbering.
 pub fn free_dofs(elements: usize) -> Vec<usize> {
     (2..2 * elements).collect()

@@ -4,7 +4,7 @@ mod common;
 
 use riserdyn::assembly::Workspace;
 use riserdyn::model::*;
-use riserdyn::stiffness::tangent_stiffness;
+use riserdyn::stiffness::{add_tangent, tangent_stiffness, Dense, TangentWeights};
 use riserdyn::{Simulation, Vec2};
 
 fn case(poisson_ratio: f64, seabed: bool, contents: bool) -> Case {
@@ -74,4 +74,63 @@ fn analytic_tangent_matches_finite_differences() {
             "nu {nu} seabed {seabed}: worst {worst} against {size}"
         );
     }
+}
+
+#[test]
+fn analytic_damping_matches_finite_differences_of_the_velocity() {
+    // Moving riser in a wave, on a damped seabed with friction, with structural
+    // damping: C = −∂F/∂v of every velocity-dependent load (drag, axial dashpots, seabed
+    // dashpot and friction below its regularisation velocity).
+    let mut c = case(0.5, true, true);
+    c.waves = common::paper_case().waves;
+    if let Some(b) = &mut c.seabed {
+        b.normal_damping = 3e5;
+        b.friction_velocity = 10.0;
+    }
+    let sim = Simulation::new(&c).unwrap();
+    let system = sim.system();
+    let mut pos = sim.initial_positions().to_vec();
+    let mut vel = vec![Vec2::ZERO; 13];
+    for i in 1..12 {
+        pos[i].y += 0.3 * (i as f64).sin();
+        vel[i] = Vec2::new(0.4 * (i as f64 * 0.9).cos(), 0.3 * (i as f64 * 0.4).sin());
+    }
+    let t = 3.0;
+    let mut ws = Workspace::new(12);
+    system.evaluate(t, &pos, &vel, &mut ws);
+    let mut damping = Dense::zeros(26);
+    let weights = TangentWeights {
+        stiffness: 0.0,
+        damping: 1.0,
+    };
+    add_tangent(system, t, &pos, &vel, &ws, weights, &mut damping);
+    let (mut worst, mut size): (f64, f64) = (0.0, 0.0);
+    for dof in 2..24 {
+        let h = 1e-6;
+        let mut v = vel.clone();
+        let bump = |v: &mut Vec<Vec2>, d: f64| {
+            if dof % 2 == 0 {
+                v[dof / 2].x += d
+            } else {
+                v[dof / 2].y += d
+            }
+        };
+        bump(&mut v, h);
+        system.evaluate(t, &pos, &v, &mut ws);
+        let fp = ws.force.clone();
+        bump(&mut v, -2.0 * h);
+        system.evaluate(t, &pos, &v, &mut ws);
+        for (i, (plus, minus)) in fp.iter().zip(&ws.force).enumerate().take(12).skip(1) {
+            let d = (*plus - *minus) * (-0.5 / h);
+            worst = worst
+                .max((d.x - damping.get(2 * i, dof)).abs())
+                .max((d.y - damping.get(2 * i + 1, dof)).abs());
+            size = size
+                .max(damping.get(2 * i, dof).abs())
+                .max(damping.get(2 * i + 1, dof).abs());
+        }
+    }
+    eprintln!("damping: worst {worst:.3e} N s/m against {size:.3e}");
+    assert!(size > 1e3, "no damping assembled: {size}");
+    assert!(worst < 1e-5 * size, "worst {worst} against {size}");
 }
