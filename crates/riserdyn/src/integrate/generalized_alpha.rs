@@ -107,7 +107,8 @@ impl Coefficients {
     }
 }
 
-/// A step end: time, displacement, velocity, true and Newmark accelerations.
+/// A step end: time, displacement, velocity, true and Newmark accelerations, and the
+/// rate of change of the true acceleration over the step that ended there.
 #[derive(Clone, Debug, PartialEq)]
 struct Point {
     t: f64,
@@ -115,6 +116,7 @@ struct Point {
     v: Vec<f64>,
     acc: Vec<f64>,
     a: Vec<f64>,
+    jerk: Vec<f64>,
 }
 
 /// Why one step's Newton iteration failed.
@@ -136,6 +138,8 @@ pub struct GeneralizedAlpha {
     nominal_steps: u64,
     now: Point,
     previous: Point,
+    /// The start of the step being tried, to retry it from.
+    saved: Point,
     t_out: f64,
     y_out: Vec<f64>,
     matrix: BandMatrix,
@@ -165,6 +169,7 @@ impl GeneralizedAlpha {
             v: v0,
             acc: vec![0.0; n],
             a: vec![0.0; n],
+            jerk: vec![0.0; n],
         };
         let mut y_out = point.x.clone();
         y_out.extend_from_slice(&point.v);
@@ -174,6 +179,7 @@ impl GeneralizedAlpha {
             start: t0,
             nominal_steps: 0,
             previous: point.clone(),
+            saved: point.clone(),
             now: point,
             t_out: t0,
             y_out,
@@ -243,12 +249,18 @@ impl GeneralizedAlpha {
         t_next: f64,
         depth: u32,
     ) -> Result<(), IntegrationError> {
-        let saved = self.now.clone();
+        self.saved.clone_from(&self.now);
         let h = t_next - self.now.t;
         match self.try_step(sys, h) {
-            Ok(()) => Ok(()),
+            Ok(()) => {
+                let (now, start) = (&mut self.now, &self.saved);
+                for ((j, a1), a0) in now.jerk.iter_mut().zip(&now.acc).zip(&start.acc) {
+                    *j = (a1 - a0) / h;
+                }
+                Ok(())
+            }
             Err(failure) => {
-                self.now = saved;
+                self.now.clone_from(&self.saved);
                 self.stats.rejected_steps += 1;
                 if depth >= MAX_HALVINGS {
                     return Err(if failure.non_finite {
@@ -277,14 +289,17 @@ impl GeneralizedAlpha {
         let (bp, gp) = c.primed();
         let n = self.now.x.len();
         let p = &mut self.now;
-        // Predictor: the end acceleration equal to the start's.
+        // Predictor: the end acceleration extrapolated from the last step's rate of
+        // change (zero on the first step).
         let t = p.t + h;
         for i in 0..n {
-            let a_new = (c.alpha_f * p.acc[i] - c.alpha_m * p.a[i] + (1.0 - c.alpha_f) * p.acc[i])
+            let acc_new = p.acc[i] + h * p.jerk[i];
+            let a_new = (c.alpha_f * p.acc[i] - c.alpha_m * p.a[i] + (1.0 - c.alpha_f) * acc_new)
                 / (1.0 - c.alpha_m);
             p.x[i] += h * p.v[i] + h * h * ((0.5 - c.beta) * p.a[i] + c.beta * a_new);
             p.v[i] += h * ((1.0 - c.gamma) * p.a[i] + c.gamma * a_new);
             p.a[i] = a_new;
+            p.acc[i] = acc_new;
         }
         p.t = t;
         // Step sizes from differences of grid times differ in their last bits.
