@@ -3,6 +3,9 @@
 //! * `default_case_400s`: the embedded default case (the paper's empty riser in its
 //!   wave, 400 s simulated, RK4 at its default step, output every 0.1 s) on one thread,
 //!   samples discarded: what the solver costs, without file output.
+//! * `default_case_400s_generalized_alpha`: the same with the implicit integrator at its
+//!   default step and settings (the ratio to `default_case_400s` is the implicit's
+//!   speed-up on the 80-element mesh).
 //! * `default_case_400s_dormand_prince`: the same with the adaptive integrator at its
 //!   default tolerances.
 //! * `paper_t5`: the paper's T5 and TB5 (slug model 2, without and with the seabed).
@@ -42,6 +45,24 @@ fn main() {
 #[divan::bench(sample_count = 5, sample_size = 1)]
 fn default_case_400s(bencher: divan::Bencher) {
     let sim = Simulation::new(&common::paper_case()).unwrap();
+    bencher.bench_local(|| sim.run(&mut Discard).unwrap());
+}
+
+#[divan::bench(sample_count = 5, sample_size = 1)]
+fn default_case_400s_generalized_alpha(bencher: divan::Bencher) {
+    let mut case = common::paper_case();
+    case.simulation.integrator = Integrator::GeneralizedAlpha {
+        time_step: None,
+        spectral_radius: 0.7,
+        newton_tolerance: 1e-6,
+        newton_iterations: 20,
+    };
+    let sim = Simulation::new(&case).unwrap();
+    let report = sim.run(&mut Discard).unwrap();
+    eprintln!(
+        "default case (generalized-alpha): {:?}, time step {:?} s",
+        report.statistics, report.time_step
+    );
     bencher.bench_local(|| sim.run(&mut Discard).unwrap());
 }
 
