@@ -236,7 +236,7 @@ fn bad_implicit_integrator_settings_are_refused_with_key_value_and_line() {
         ("spectral_radius", "-0.1", "[0, 1]"),
         ("time_step", "0", "> 0 (s)"),
         ("time_step", "-0.01", "> 0 (s)"),
-        ("newton_tolerance", "0", "> 0 (m)"),
+        ("newton_tolerance", "0", "> 0 (N)"),
         ("newton_iterations", "0", "[1, 1000]"),
     ] {
         let o = check_edited(integrator, &format!("{integrator}\n{key} = {value}"));
@@ -367,6 +367,40 @@ fn run_writes_the_three_results_files() {
         let name = entry.unwrap().file_name().into_string().unwrap();
         assert!(!name.ends_with(".partial"), "{name}");
     }
+}
+
+#[test]
+fn an_implicit_run_whose_newton_fails_stops_with_time_and_node() {
+    // One iteration cannot reach a correction of 1e-15 m: every step fails, is halved
+    // ten times, and the run stops at once with what it has.
+    let dir = tempfile::tempdir().unwrap();
+    let o = riserdyn(
+        dir.path(),
+        &[
+            "run",
+            "--out",
+            "r",
+            "--quiet",
+            "--set",
+            "simulation.duration=5",
+            "--set",
+            "simulation.newton_iterations=1",
+            "--set",
+            "simulation.newton_tolerance=1e-15",
+        ],
+    );
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(
+        e.contains("at t = 0") && e.contains("near node") && e.contains("Newton"),
+        "{e}"
+    );
+    let summary: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("r").join("summary.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(summary["status"], "failed");
+    assert_eq!(summary["rejected_steps"], 11);
 }
 
 #[test]

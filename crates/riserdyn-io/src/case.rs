@@ -97,8 +97,8 @@ pub mod defaults {
     /// resolved ones (bench/implicit_accuracy.py: T2's slug line within 4 % at the
     /// default step, against 5.4 % with Flexcom's 0.4).
     pub const SPECTRAL_RADIUS: f64 = 0.7;
-    /// `simulation.newton_tolerance` (generalized-alpha), m.
-    pub const NEWTON_TOLERANCE: f64 = 1e-6;
+    /// `simulation.newton_tolerance` (generalized-alpha), N of axial force.
+    pub const NEWTON_TOLERANCE: f64 = 10.0;
     /// `simulation.newton_iterations` (generalized-alpha).
     pub const NEWTON_ITERATIONS: usize = 20;
     /// `name` when the origin is not a `.toml` file name.
@@ -562,7 +562,7 @@ const KEYS: &[(&str, &str)] = &[
     ),
     (
         "simulation.newton_tolerance",
-        "a number > 0 (m) (generalized-alpha)",
+        "a number > 0 (N) (generalized-alpha)",
     ),
     (
         "simulation.newton_iterations",
@@ -2108,7 +2108,7 @@ output_interval = 0.1
                 integrator: Integrator::GeneralizedAlpha {
                     time_step: None,
                     spectral_radius: 0.7,
-                    newton_tolerance: 1e-6,
+                    newton_tolerance: 10.0,
                     newton_iterations: 20,
                 },
                 start: Start::Static,
@@ -2188,7 +2188,7 @@ output_interval = 0.1
             Integrator::GeneralizedAlpha {
                 time_step: None,
                 spectral_radius: 0.7,
-                newton_tolerance: 1e-6,
+                newton_tolerance: 10.0,
                 newton_iterations: 20,
             }
         );

@@ -409,7 +409,9 @@ pub enum Integrator {
         time_step: Option<f64>,
         /// High-frequency spectral radius ρ∞ in [0, 1] (1: no numerical damping).
         spectral_radius: f64,
-        /// Newton converges when the largest displacement correction is at most this, m (> 0).
+        /// Newton converges when the largest axial-force change an iteration's correction
+        /// implies (a node's displacement correction times EA / l of its shorter
+        /// element) is at most this, N (> 0).
         newton_tolerance: f64,
         /// Largest number of Newton iterations per step before the step is halved (≥ 1).
         newton_iterations: usize,
@@ -857,7 +859,7 @@ impl Case {
                     |v| (0.0..=1.0).contains(&v),
                     "a number in [0, 1]",
                 );
-                c.positive("simulation.newton_tolerance", *newton_tolerance, "m");
+                c.positive("simulation.newton_tolerance", *newton_tolerance, "N");
                 if !(1..=1000).contains(newton_iterations) {
                     c.fail(
                         "simulation.newton_iterations",

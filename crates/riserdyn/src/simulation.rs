@@ -217,6 +217,20 @@ impl MechanicalSystem for RiserOde<'_> {
         (FREE_NODE_BANDWIDTH, FREE_NODE_BANDWIDTH)
     }
 
+    /// EA / l of a node's shorter element (N/m): a displacement correction times it is
+    /// the axial-force change it implies, so that the Newton tolerance is a force,
+    /// whatever the mesh.
+    fn correction_weights(&self) -> Vec<f64> {
+        let l0 = self.system.unstretched();
+        let ea = self.system.riser().axial_stiffness;
+        (1..self.system.elements())
+            .flat_map(|i| {
+                let k = ea / l0[i - 1].min(l0[i]);
+                [k, k]
+            })
+            .collect()
+    }
+
     fn evaluate(&mut self, t: f64, x: &[f64], v: &[f64]) {
         self.time = t;
         self.evaluate_at(t, x, v);

@@ -101,7 +101,7 @@ fn implicit_integrator_without_numerical_damping_keeps_the_energy() {
         free_vibration_energy(Integrator::GeneralizedAlpha {
             time_step: Some(step),
             spectral_radius: rho,
-            newton_tolerance: 1e-10,
+            newton_tolerance: 1e-3,
             newton_iterations: 50,
         })
     };

@@ -45,6 +45,10 @@ pub trait MechanicalSystem {
     fn residual(&self, a: &[f64], r: &mut [f64]);
     /// `a = M⁻¹ F` at the last evaluated state (m/s²).
     fn acceleration(&self, a: &mut [f64]);
+    /// The weight w_i of each degree of freedom's displacement correction in the
+    /// convergence test (1 for a test in the displacements' own units; a stiffness
+    /// turns it into a force).
+    fn correction_weights(&self) -> Vec<f64>;
     /// Writes `mass` M + `damping` C + `stiffness` K at the last evaluated state into
     /// `out` (whose previous entries are discarded).
     fn newton_matrix(&mut self, mass: f64, damping: f64, stiffness: f64, out: &mut BandMatrix);
@@ -64,8 +68,9 @@ pub struct Settings {
     pub step: f64,
     /// High-frequency spectral radius ρ∞ in [0, 1].
     pub spectral_radius: f64,
-    /// Converged when the largest displacement correction of an iteration is at most
-    /// this, m (> 0).
+    /// Converged when the largest weighted correction of an iteration,
+    /// max_i w_i |Δx_i| with the weights of [`MechanicalSystem::correction_weights`],
+    /// is at most this (> 0; N for the riser).
     pub tolerance: f64,
     /// Largest number of Newton iterations per step (≥ 1).
     pub max_iterations: usize,
@@ -149,6 +154,10 @@ pub struct GeneralizedAlpha {
     residual: Vec<f64>,
     stats: Statistics,
     initialized: bool,
+    /// The Newton iteration's contraction rate, last measured or estimated.
+    contraction: f64,
+    /// Weights of the displacement corrections in the convergence test.
+    weights: Vec<f64>,
 }
 
 impl GeneralizedAlpha {
@@ -189,6 +198,8 @@ impl GeneralizedAlpha {
             residual: vec![0.0; n],
             stats: Statistics::default(),
             initialized: false,
+            contraction: 1.0,
+            weights: sys.correction_weights(),
         }
     }
 
@@ -304,8 +315,9 @@ impl GeneralizedAlpha {
         p.t = t;
         // Step sizes from differences of grid times differ in their last bits.
         let mut refactor = self.lu.is_none() || (self.lu_step - h).abs() > 1e-9 * h;
-        let mut previous_correction = f64::INFINITY;
+        let mut previous_correction = f64::NAN;
         let mut fresh = false;
+        let mut worst_dof = 0;
         for _ in 0..self.settings.max_iterations {
             sys.evaluate(t, &p.x, &p.v);
             self.stats.force_evaluations += 1;
@@ -347,20 +359,38 @@ impl GeneralizedAlpha {
                 p.a[i] += ratio * d;
                 p.x[i] += scale * d;
                 p.v[i] += gp * h * d;
-                if (scale * d).abs() > correction || !d.is_finite() {
-                    (correction, index) = ((scale * d).abs(), i);
+                let weighted = (scale * d).abs() * self.weights[i];
+                if weighted > correction || !d.is_finite() {
+                    (correction, index) = (weighted, i);
                 }
             }
+            worst_dof = index;
             if !correction.is_finite() {
                 return Err(StepFailure {
                     index,
                     non_finite: true,
                 });
             }
-            if correction <= self.settings.tolerance {
+            // The error left after this correction is about η/(1 − η) times it, with η the
+            // contraction rate: this step's once measured, before that the last one's,
+            // let grow as η^0.8 each time it goes unmeasured (Hairer & Wanner, *Solving
+            // ODEs II*, 2nd ed., 1996, IV.8, the stopping criterion of RADAU5).
+            let contraction = correction / previous_correction;
+            let eta = if contraction.is_finite() {
+                contraction
+            } else {
+                self.contraction.max(1e-3).powf(0.8)
+            };
+            if correction <= self.settings.tolerance
+                || (eta < 1.0 && eta / (1.0 - eta) * correction <= self.settings.tolerance)
+            {
+                if contraction.is_finite() {
+                    self.contraction = contraction;
+                } else {
+                    self.contraction = eta;
+                }
                 return Ok(());
             }
-            let contraction = correction / previous_correction;
             if contraction > SLOW_CONTRACTION {
                 if fresh && contraction >= 1.0 {
                     // Diverging on an up-to-date matrix: let the step be halved.
@@ -371,10 +401,13 @@ impl GeneralizedAlpha {
                 }
                 refactor = !fresh;
             }
+            if contraction.is_finite() {
+                self.contraction = contraction;
+            }
             previous_correction = correction;
         }
         Err(StepFailure {
-            index: 0,
+            index: worst_dof,
             non_finite: false,
         })
     }
@@ -431,6 +464,9 @@ mod tests {
         }
         fn bandwidth(&self) -> (usize, usize) {
             (0, 0)
+        }
+        fn correction_weights(&self) -> Vec<f64> {
+            vec![1.0; self.mass.len()]
         }
         fn evaluate(&mut self, t: f64, x: &[f64], v: &[f64]) {
             for i in 0..x.len() {
