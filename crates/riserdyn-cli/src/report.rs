@@ -1,6 +1,6 @@
 //! The study report: the figures ([`crate::figures`]), `report.md`, a self-contained
 //! `report.html` (figures embedded), `summary.json` with the per-case numbers, and the
-//! paper's findings (MODEL-NOTES section 5) checked against those numbers.
+//! paper's findings (Pollio & Mossa, results and conclusions) checked against those numbers.
 //!
 //! Every number is computed here from the outcome, over the samples from the start-up
 //! on, cut to whole wave periods (the analysis window).
@@ -1635,7 +1635,7 @@ pub fn write(dir: &Path, study: &Study, outcome: &StudyOutcome) -> io::Result<()
     blocks.extend(results_section(outcome, &numbers));
     blocks.push(Block::Heading(2, "Findings of the paper".into()));
     blocks.push(Block::Para(
-        "Each finding of the paper (MODEL-NOTES section 5), checked against the numbers above."
+        "Each finding of the paper (Pollio & Mossa, results and conclusions), checked against the numbers above."
             .into(),
     ));
     for (i, x) in found.into_iter().enumerate() {

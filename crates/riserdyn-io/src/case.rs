@@ -36,7 +36,7 @@ use toml::Spanned;
 
 /// Defaults of the optional keys (the values `cases/default.toml` documents).
 pub mod defaults {
-    /// `riser.poisson_ratio`: an incompressible wall, OrcaFlex's default (MODEL-NOTES 2.0).
+    /// `riser.poisson_ratio`: an incompressible wall, OrcaFlex's default (docs/model.md, "Axial: wall and effective tension").
     pub const POISSON_RATIO: f64 = 0.5;
     /// `riser.damping_ratio` (damping = "element-ratio"), paper Table 1.
     pub const DAMPING_RATIO: f64 = 0.2;
@@ -67,22 +67,22 @@ pub mod defaults {
     /// `contents.gas_density` (slug), kg/m³, paper section 4.
     pub const GAS_DENSITY: f64 = 500.0;
     /// `contents.slug_wavelength_min` (slug, inclination), m: 8 D_i (eq. 27), the
-    /// shortest wavelength of Table 2 (MODEL-NOTES 2.2).
+    /// shortest wavelength of Table 2 (docs/model.md, "Internal flow").
     pub const SLUG_WAVELENGTH_MIN: f64 = 2.44;
     /// `contents.slug_wavelength_max` (slug, inclination), m: the longest wavelength of
-    /// Table 2 (MODEL-NOTES 2.2).
+    /// Table 2 (docs/model.md, "Internal flow").
     pub const SLUG_WAVELENGTH_MAX: f64 = 10.5;
     /// `contents.velocity` (steady, slug), U_m, m/s, paper section 4.
     pub const FLOW_VELOCITY: f64 = 6.0;
     /// `contents.inlet_overpressure` (steady, slug), Pa, paper section 4.
     pub const INLET_OVERPRESSURE: f64 = 1e6;
-    /// `contents.roughness` (steady, slug), m: commercial steel (MODEL-NOTES 2.1).
+    /// `contents.roughness` (steady, slug), m: commercial steel (docs/model.md, "Internal flow").
     pub const ROUGHNESS: f64 = 4.5e-5;
     /// `contents.in_inertia` (steady, slug): the contents move with the pipe
-    /// (MODEL-NOTES 2.4); the paper's variant is `false`.
+    /// (docs/model.md, "Mass and added mass"); the paper's variant is `false`.
     pub const IN_INERTIA: bool = true;
     /// `contents.coriolis` (steady, slug): no Coriolis-type force, as in the paper
-    /// (MODEL-NOTES 2.3).
+    /// (docs/model.md, "Internal flow").
     pub const CORIOLIS: bool = false;
     /// `simulation.rtol` (dormand-prince).
     pub const RTOL: f64 = 1e-6;

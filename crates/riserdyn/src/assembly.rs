@@ -59,7 +59,7 @@ pub struct RiserSystem {
     seabed: Option<Seabed>,
     /// The internal flow (None: empty riser).
     flow: Option<InternalFlow>,
-    /// Add the Coriolis-type force of the flow (MODEL-NOTES 2.3).
+    /// Add the Coriolis-type force of the flow (docs/model.md, "Internal flow").
     coriolis: bool,
     /// Unstretched element lengths L0, m.
     unstretched: Vec<f64>,
@@ -457,7 +457,7 @@ impl RiserSystem {
         }
     }
 
-    /// Coriolis-type force of the flow on node `i`, N (MODEL-NOTES 2.3; Païdoussis,
+    /// Coriolis-type force of the flow on node `i`, N (docs/model.md, "Internal flow"; Païdoussis,
     /// *Fluid-Structure Interactions* vol. 1, 1998, the 2 m_f U ∂²w/∂x∂t term):
     /// −ρ_m U_m A_i [(v_out − v_in) + l dτ/dt]. The first part is the flux of the pipe's
     /// velocity carried by the flow through the control volume of the node (sections at

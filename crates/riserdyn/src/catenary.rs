@@ -24,7 +24,7 @@
 //! ```
 //!
 //! In the simulator the strain also depends on the pressures, which vary with the
-//! elevation y (MODEL-NOTES §2.0), so the strain is a closure `eps(s, y, T)` and the
+//! elevation y (docs/model.md, "Axial: wall and effective tension"), so the strain is a closure `eps(s, y, T)` and the
 //! equations are integrated numerically: fixed-step RK4 in `s` on [`STEPS`] sub-steps
 //! (a multiple of the usual element counts, so equally spaced nodes fall on grid
 //! points), shooting on `(H, V0)` with a damped Newton iteration (finite-difference
@@ -80,7 +80,7 @@ pub struct CatenaryProblem<'a> {
     /// Axial strain eps(s, y, T_eff) of the line at unstretched arc length s (m from the
     /// lower pin), elevation y (m), effective tension T_eff (N). For the textbook elastic
     /// catenary this is T_eff / EA; in the simulator it also depends on pressures that
-    /// vary with y (MODEL-NOTES 2.0), hence the closure. Must be finite and > -1.
+    /// vary with y (docs/model.md, "Axial: wall and effective tension"), hence the closure. Must be finite and > -1.
     pub strain: &'a dyn Fn(f64, f64, f64) -> f64,
 }
 
@@ -557,7 +557,7 @@ mod tests {
         Catenary::solve(&p).expect("paper catenary")
     }
 
-    /// MODEL-NOTES §4 reference table: (w, seabed, H, top, bottom [kN], laid [m]).
+    /// the reference table of docs/model.md, "Initial shape": (w, seabed, H, top, bottom [kN], laid [m]).
     #[test]
     fn paper_reference_rows() {
         let rows = [

@@ -26,7 +26,7 @@ pub struct Riser {
     pub axial_stiffness: f64,
     /// Bending stiffness EJ, N m² (≥ 0). Paper: 1.208e5.
     pub bending_stiffness: f64,
-    /// Poisson's ratio of the wall ν, in [0, 0.5] (MODEL-NOTES 2.0). Default 0.5;
+    /// Poisson's ratio of the wall ν, in [0, 0.5] (docs/model.md, "Axial: wall and effective tension"). Default 0.5;
     /// the paper's literal eq. 10 is 0.
     pub poisson_ratio: f64,
     /// The axial structural damping law (eqs. 20-21; docs/model.md, "Structural
@@ -144,7 +144,7 @@ impl Section {
 pub enum AxialDamping {
     /// The paper's eq. 20: c_j = 2 ξ sqrt(k_j m_j), k_j = EA / l, m_j = m_l l. This is
     /// c_a = 2 ξ l sqrt(EA m_l): the material damping falls with the element length,
-    /// so that a refined mesh is less damped (MODEL-NOTES 6.3).
+    /// so that a refined mesh is less damped (docs/model.md, "Axial damping and the mesh").
     ElementRatio {
         /// Critical damping ratio ξ of each element, ≥ 0 (-). Paper: 0.2.
         damping_ratio: f64,
@@ -296,7 +296,7 @@ pub struct Seabed {
     pub friction_velocity: f64,
 }
 
-/// What the riser carries (MODEL-NOTES section 2; paper eqs. 24-48).
+/// What the riser carries (docs/model.md, "Internal flow"; paper eqs. 24-48).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Contents {
     /// No contents: no internal weight, pressure or flow (paper test T7).
@@ -333,7 +333,7 @@ pub enum SlugModel {
     /// Model 2: L_s linear in the element's inclination θ to the horizontal, L_s_max at
     /// θ_min and L_s_min at θ_max (eq. 28), per element (test T5).
     Inclination {
-        /// L_s at the steepest inclination, m (> 0). Default 2.44 (MODEL-NOTES 2.2).
+        /// L_s at the steepest inclination, m (> 0). Default 2.44 (docs/model.md, "Internal flow").
         wavelength_min: f64,
         /// L_s at the flattest inclination, m (> wavelength_min). Default 10.5.
         wavelength_max: f64,
@@ -358,7 +358,7 @@ pub struct Flow {
     /// The contents' mass moves with the pipe (nodal inertia). Default true; the
     /// paper leaves it out (false).
     pub in_inertia: bool,
-    /// Add the Coriolis-type force of the flow in a moving pipe (MODEL-NOTES 2.3).
+    /// Add the Coriolis-type force of the flow in a moving pipe (docs/model.md, "Internal flow").
     /// Default false, as in the paper.
     pub coriolis: bool,
 }

@@ -17,7 +17,7 @@ pub struct Sample<'a> {
     pub velocities: &'a [Vec2],
     /// Effective tension T_eff of each element (N), N (eq. 11).
     pub tension_effective: &'a [f64],
-    /// Wall tension T_w of each element (N), N (eq. 10 with MODEL-NOTES 2.0).
+    /// Wall tension T_w of each element (N), N (eq. 10 with docs/model.md, "Axial: wall and effective tension").
     pub tension_wall: &'a [f64],
     /// Bending moment of each node (N + 1), N m (eq. 14; zero at the pins).
     pub bending_moment: &'a [f64],

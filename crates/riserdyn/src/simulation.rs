@@ -303,7 +303,7 @@ fn pressure_warning(system: &RiserSystem, initial: &[Vec2], arc_lengths: &[f64])
 /// A warning when the slug wavelength is shorter than two of the longest elements:
 /// each element then integrates the density wave exactly, but the discrete riser sees
 /// it sampled once per element, an aliased pattern of longer wavelength (docs/model.md,
-/// "Natural modes"; MODEL-NOTES 6.2). The paper's own riser (17.5 m elements,
+/// "Natural modes"; docs/model.md, "Natural modes"). The paper's own riser (17.5 m elements,
 /// 2.44-10.5 m slugs) is such a case. The warning names what would resolve it: the
 /// element count of a uniform mesh, or the sections whose elements are too long.
 fn resolution_warning(case: &Case) -> Option<String> {
@@ -408,7 +408,7 @@ pub fn output_times(duration: f64, interval: f64) -> Vec<f64> {
 impl Simulation {
     /// Validates the case, discretises the riser and computes its initial shape: the
     /// elastic catenary through the pins' positions at t = 0 with the effective weight
-    /// and the strain law the model uses (MODEL-NOTES 2.0), with a laid part where it
+    /// and the strain law the model uses (docs/model.md, "Axial: wall and effective tension"), with a laid part where it
     /// would dip below the seabed.
     pub fn new(case: &Case) -> Result<Self, SimulationError> {
         case.validate().map_err(SimulationError::Invalid)?;
@@ -424,7 +424,7 @@ impl Simulation {
         ];
         let (r, sea) = (&case.riser, &case.sea);
         let bottom = pins[0].at(0.0).position;
-        // The strain the model computes for a given effective tension (MODEL-NOTES 2.0),
+        // The strain the model computes for a given effective tension (docs/model.md, "Axial: wall and effective tension"),
         // with the steady contents: pressure from the lower pin up (the friction length
         // taken as the unstretched s, a 1e-3 relative approximation of that term), and
         // the mean momentum flux.

@@ -7,7 +7,7 @@
 //! or any other [`BlockSink`].
 //!
 //! The change of the effective tension with the elevation through the pressures,
-//! ∂N/∂y_mid = (1 − 2ν)(−ρ_w g A_e + ρ_m g A_i) (docs/model.md "Tension"; zero for
+//! ∂N/∂y_mid = (1 − 2ν)(−ρ_w g A_e + ρ_m g A_i) (docs/model.md, "Axial: wall and effective tension"; zero for
 //! ν = 0.5), makes K slightly non-symmetric. Weight (constant) adds nothing.
 
 use crate::assembly::{RiserSystem, Workspace};
@@ -174,7 +174,7 @@ pub fn add_tangent(
     let (rho_w, g) = system.water();
     let (kw, cw) = (weights.stiffness, weights.damping);
     let rho_m = system.flow().map_or(0.0, |f| f.mean_density());
-    // ∂N/∂y_mid through the pressures (docs/model.md "Tension"; zero for ν = 0.5).
+    // ∂N/∂y_mid through the pressures (docs/model.md, "Axial: wall and effective tension"; zero for ν = 0.5).
     let dn_dy =
         (1.0 - 2.0 * r.poisson_ratio) * (-rho_w * g * r.outer_area() + rho_m * g * r.inner_area());
     for j in 0..n {

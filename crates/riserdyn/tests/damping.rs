@@ -1,6 +1,6 @@
 //! Axial damping laws (docs/model.md, "Structural damping"): the element-ratio law and
 //! a material coefficient c_a = 2 ξ l sqrt(EA m_l) give the same forces on the same
-//! mesh (MODEL-NOTES 6.3); a material coefficient damps the lowest axial mode of a
+//! mesh (docs/model.md, "Axial damping and the mesh"); a material coefficient damps the lowest axial mode of a
 //! taut bar at c_a ω / (2 EA) on any mesh, the element ratio at ξ sqrt(μ) ≈ ξ π / N.
 
 mod common;

@@ -1,4 +1,4 @@
-//! The internal flow (MODEL-NOTES section 2): hydrostatics, friction loss, the travelling
+//! The internal flow (docs/model.md, "Internal flow"): hydrostatics, friction loss, the travelling
 //! density wave, the contents' weight, statics with contents, and the slug line in the
 //! tension spectrum.
 
@@ -156,7 +156,7 @@ fn the_density_wave_travels_up_at_the_mean_velocity() {
 
 #[test]
 fn constant_density_contents_settle_to_the_catenary_with_their_weight() {
-    // T6 in still water against MODEL-NOTES section 4, row 2 (w = 883.1 N/m):
+    // T6 in still water against docs/model.md, "Initial shape", row 2 (w = 883.1 N/m):
     // H 795.7 kN, top 1305.5 kN, bottom 820.8 kN.
     let mut case = paper_case();
     case.contents = steady(700.0);

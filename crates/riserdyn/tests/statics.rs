@@ -19,7 +19,7 @@ fn end_forces(case: &Case, pos: &[riserdyn::Vec2]) -> (f64, f64, f64) {
 
 #[test]
 fn statics_without_bending_is_the_elastic_catenary() {
-    // MODEL-NOTES section 4, all four rows, with EJ = 0: within 0.1 %.
+    // docs/model.md, "Initial shape", all four rows, with EJ = 0: within 0.1 %.
     let rows = [
         (Contents::None, false, 347.1e3, 567.1e3, 357.5e3),
         (steady(700.0), false, 795.7e3, 1305.5e3, 820.8e3),

@@ -1,5 +1,5 @@
 //! Still water, started from the elastic catenary: the damped run settles, and its end
-//! reactions agree with the catenary (MODEL-NOTES section 4) within 1 %; with the
+//! reactions agree with the catenary (docs/model.md, "Initial shape") within 1 %; with the
 //! seabed the settled touchdown lies within one element of the catenary's.
 
 mod common;

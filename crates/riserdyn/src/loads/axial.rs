@@ -1,5 +1,5 @@
 //! Axial forces: strain, wall tension and effective tension (paper eqs. 10-11,
-//! docs/model.md "Tension"), and their tangent stiffness.
+//! docs/model.md, "Axial: wall and effective tension"), and their tangent stiffness.
 
 use crate::vec2::{normal_projection, outer, plus, scale, Mat2, Vec2};
 
@@ -28,7 +28,7 @@ pub struct PressureTerms {
 }
 
 /// Wall tension T_w = EA ε − 2ν (p_e A_e − p_i A_i), N: the strain of a wall under
-/// pressure includes Poisson's effect (MODEL-NOTES 2.0; OrcaFlex line theory). With
+/// pressure includes Poisson's effect (docs/model.md, "Axial: wall and effective tension"; OrcaFlex line theory). With
 /// ν = 0 this is the paper's eq. 10, T_w = EA ε.
 pub fn wall_tension(
     axial_stiffness: f64,

@@ -1,5 +1,5 @@
 //! The internal flow: contents density, velocity, weight and pressure per element
-//! (MODEL-NOTES section 2; paper eqs. 24-48).
+//! (docs/model.md, "Internal flow"; paper eqs. 24-48).
 //!
 //! The contents are a single fluid whose density may travel as a wave,
 //! ρ(s, t) = ρ_m + ρ_f sin(k s − ω t) (eqs. 24, 34; s the unstretched arc length from the
@@ -14,7 +14,7 @@
 //!   Darcy–Weisbach head loss per length, eq. 44, λ the rough-pipe friction factor of
 //!   eq. 45), and the fluctuating part, the weight of the density fluctuation of the
 //!   column above, Δp(s) = g ∫_s^L ρ_f sin(k s' − ω t) (dy/ds') ds', integrated exactly
-//!   element by element (MODEL-NOTES 2.1: the paper's eq. 46 multiplies by an area and
+//!   element by element (docs/model.md, "Internal flow": the paper's eq. 46 multiplies by an area and
 //!   is dimensionally wrong);
 //! * the density ρ and velocity U at the midpoint, for the momentum flux ρ U² A_i of the
 //!   effective tension (eq. 11).

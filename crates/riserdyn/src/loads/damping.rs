@@ -60,7 +60,7 @@ mod tests {
         assert!((c - 2.0 * (k * m).sqrt()).abs() < 1e-9);
         assert_eq!(damping_tension(c, 0.0), 0.0);
         assert!((equivalent_damping_ratio(c, k * 2.0, 2.0, m) - 1.0).abs() < 1e-12);
-        // c_a = 2 ξ l sqrt(EA m_l) (MODEL-NOTES 6.3) gives the same element coefficient.
+        // c_a = 2 ξ l sqrt(EA m_l) (docs/model.md, "Axial damping and the mesh") gives the same element coefficient.
         let (ea, l, m_l, xi): (f64, f64, f64, f64) = (5e8, 17.5, 165.0, 0.2);
         let c_a = 2.0 * xi * l * (ea * m_l).sqrt();
         let c = damping_coefficient(xi, ea, l, m_l * l);

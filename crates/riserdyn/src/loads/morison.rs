@@ -59,7 +59,7 @@ pub fn inertia_per_length(
 /// The pressure of the water on the pipe's lateral surface is the closed-surface force
 /// (buoyancy and the full Froude–Krylov vector ρ_w A_e a_w) less the pressure on the
 /// cut sections, which the effective tension T_eff = EA ε + (1 − 2ν) p A_e carries
-/// (MODEL-NOTES 2.0). With the hydrostatic p alone in T_eff and only the normal part of
+/// (docs/model.md, "Axial: wall and effective tension"). With the hydrostatic p alone in T_eff and only the normal part of
 /// the fluid inertia, what is missing along the pipe is ρ_w A_e a_t − (1 − 2ν) ρ_w A_e a_t
 /// (since ∂p_d/∂s = −ρ_w a_t in linear waves) = 2ν ρ_w A_e a_t. Zero for ν = 0, the
 /// paper's model, which is thus consistent as it stands; for ν = 0.5 this is the whole

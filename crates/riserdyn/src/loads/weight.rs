@@ -19,7 +19,7 @@ mod tests {
 
     #[test]
     fn paper_riser_weight() {
-        // MODEL-NOTES section 4: 381.4 N/m for the empty riser.
+        // docs/model.md, "Initial shape": 381.4 N/m for the empty riser.
         let a = std::f64::consts::PI * 0.396_f64.powi(2) / 4.0;
         let w = submerged_weight_per_length(165.0, 1024.0, a, 9.81);
         assert!((w - 381.4).abs() < 0.05, "{w}");

@@ -4,7 +4,7 @@
 use riserdyn::model::*;
 use riserdyn::Vec2;
 
-/// The paper's riser (Table 1), empty, in the paper's wave, 400 s (MODEL-NOTES 1 and 4).
+/// The paper's riser (Table 1), empty, in the paper's wave, 400 s (paper Table 1 and section 4).
 pub fn paper_case() -> Case {
     Case {
         name: "paper".into(),
@@ -70,7 +70,7 @@ pub fn mean(x: &[f64]) -> f64 {
     x.iter().sum::<f64>() / x.len() as f64
 }
 
-/// The paper's flow (MODEL-NOTES 2.1): U_m = 6 m/s, 1e6 Pa over the external pressure at
+/// The paper's flow (docs/model.md, "Internal flow"): U_m = 6 m/s, 1e6 Pa over the external pressure at
 /// the lower pin, commercial-steel roughness, contents in the inertia, no Coriolis term.
 pub fn paper_flow() -> Flow {
     Flow {
