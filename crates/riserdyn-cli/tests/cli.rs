@@ -369,64 +369,52 @@ fn run_writes_the_three_results_files() {
     }
 }
 
+/// `riserdyn run --out r --quiet` of the default case with the overrides `sets` in a
+/// fresh directory: the directory, the output and the summary.json written.
+fn run_default(sets: &[&str]) -> (tempfile::TempDir, Output, serde_json::Value) {
+    let dir = tempfile::tempdir().unwrap();
+    let mut args = vec!["run", "--out", "r", "--quiet"];
+    for s in sets {
+        args.extend(["--set", s]);
+    }
+    let o = riserdyn(dir.path(), &args);
+    let summary = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("r").join("summary.json")).unwrap(),
+    )
+    .unwrap();
+    (dir, o, summary)
+}
+
 #[test]
 fn an_implicit_run_whose_newton_fails_stops_with_time_and_node() {
-    // One iteration cannot reach a correction of 1e-15 m: every step fails, is halved
+    // One iteration cannot reach a correction of 1e-15 N: every step fails, is halved
     // ten times, and the run stops at once with what it has.
-    let dir = tempfile::tempdir().unwrap();
-    let o = riserdyn(
-        dir.path(),
-        &[
-            "run",
-            "--out",
-            "r",
-            "--quiet",
-            "--set",
-            "simulation.duration=5",
-            "--set",
-            "simulation.newton_iterations=1",
-            "--set",
-            "simulation.newton_tolerance=1e-15",
-        ],
-    );
+    let (_dir, o, summary) = run_default(&[
+        "simulation.duration=5",
+        "simulation.newton_iterations=1",
+        "simulation.newton_tolerance=1e-15",
+    ]);
     let e = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{e}");
     assert!(
         e.contains("at t = 0") && e.contains("near node") && e.contains("Newton"),
         "{e}"
     );
-    let summary: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(dir.path().join("r").join("summary.json")).unwrap(),
-    )
-    .unwrap();
     assert_eq!(summary["status"], "failed");
     assert_eq!(summary["rejected_steps"], 11);
 }
 
 #[test]
 fn a_diverging_run_stops_with_time_and_node_and_keeps_its_results() {
-    let dir = tempfile::tempdir().unwrap();
-    let o = riserdyn(
-        dir.path(),
-        &[
-            "run",
-            "--out",
-            "r",
-            "--quiet",
-            "--set",
-            "simulation.duration=20",
-            "--set",
-            "simulation.integrator=rk4",
-            "--set",
-            "simulation.time_step=0.03",
-        ],
-    );
+    let (dir, o, summary) = run_default(&[
+        "simulation.duration=20",
+        "simulation.integrator=rk4",
+        "simulation.time_step=0.03",
+    ]);
     let e = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{e}");
     assert!(e.contains("diverged at t = ") && e.contains("node"), "{e}");
     let r = dir.path().join("r");
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(r.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["status"], "failed");
     assert!(summary["error"].as_str().unwrap().contains("diverged"));
     let rows = std::fs::read_to_string(r.join("timeseries.csv"))

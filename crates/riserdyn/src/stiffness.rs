@@ -222,17 +222,12 @@ pub fn add_tangent(
             let (u_w, _) = water.kinematics(pos[i]);
             let relative = u_w - vel[i];
             let mut c = [[0.0; 2]; 2];
-            for j in [i.wrapping_sub(1), i] {
-                if j < n {
-                    let per_length = drag_tangent(
-                        rho_w,
-                        r.drag_coefficient,
-                        r.outer_diameter,
-                        relative,
-                        ws.tangent[j],
-                    );
-                    c = plus(c, scale(per_length, 0.5 * l0[j]));
-                }
+            // The node's half of each adjacent element.
+            let adjacent = i.saturating_sub(1)..(i + 1).min(n);
+            for (t, l) in ws.tangent[adjacent.clone()].iter().zip(&l0[adjacent]) {
+                let per_length =
+                    drag_tangent(rho_w, r.drag_coefficient, r.outer_diameter, relative, *t);
+                c = plus(c, scale(per_length, 0.5 * l));
             }
             sink.add_block(i, i, scale(c, cw));
         }
@@ -240,21 +235,23 @@ pub fn add_tangent(
     if let Some(b) = system.seabed() {
         let tributary = system.tributary();
         for i in 0..=n {
-            let penetration = -b.depth - pos[i].y;
-            let args = (
+            let normal = normal_reaction(
                 b.normal_stiffness,
                 b.normal_damping,
                 r.outer_diameter,
                 tributary[i],
-                penetration,
+                -b.depth - pos[i].y,
                 vel[i].y,
             );
-            let (k_r, c_r) =
-                normal_reaction_tangent(args.0, args.1, args.2, args.3, args.4, args.5);
-            if k_r == 0.0 && c_r == 0.0 {
+            if normal <= 0.0 {
                 continue;
             }
-            let normal = normal_reaction(args.0, args.1, args.2, args.3, args.4, args.5);
+            let (k_r, c_r) = normal_reaction_tangent(
+                b.normal_stiffness,
+                b.normal_damping,
+                r.outer_diameter,
+                tributary[i],
+            );
             let (k_xy, c_xx, c_xy) = friction_tangent(
                 b.friction_coefficient,
                 normal,
@@ -269,19 +266,25 @@ pub fn add_tangent(
     }
 }
 
-/// The tangent stiffness (N/m) of every node, free or pinned, of `system` at rest in
-/// the configuration `pos` (m), evaluated at time `t` (s).
-pub fn tangent_stiffness(system: &RiserSystem, pos: &[Vec2], t: f64) -> Dense {
+/// Adds the tangent stiffness (N/m) of `system` at rest in the configuration `pos` (m)
+/// at time `t` (s) to `sink`.
+fn add_stiffness_at_rest(system: &RiserSystem, pos: &[Vec2], t: f64, sink: &mut dyn BlockSink) {
     let n = system.elements();
     let mut ws = Workspace::new(n);
     let rest = vec![Vec2::ZERO; n + 1];
     system.evaluate(t, pos, &rest, &mut ws);
-    let mut k = Dense::zeros(2 * (n + 1));
     let weights = TangentWeights {
         stiffness: 1.0,
         damping: 0.0,
     };
-    add_tangent(system, t, pos, &rest, &ws, weights, &mut k);
+    add_tangent(system, t, pos, &rest, &ws, weights, sink);
+}
+
+/// The tangent stiffness (N/m) of every node, free or pinned, of `system` at rest in
+/// the configuration `pos` (m), evaluated at time `t` (s).
+pub fn tangent_stiffness(system: &RiserSystem, pos: &[Vec2], t: f64) -> Dense {
+    let mut k = Dense::zeros(2 * (system.elements() + 1));
+    add_stiffness_at_rest(system, pos, t, &mut k);
     k
 }
 
@@ -290,19 +293,16 @@ pub fn tangent_stiffness(system: &RiserSystem, pos: &[Vec2], t: f64) -> Dense {
 /// statics factorises, in O(N) rather than the dense matrix's O(N³).
 pub fn free_tangent_stiffness(system: &RiserSystem, pos: &[Vec2], t: f64) -> BandMatrix {
     let n = system.elements();
-    let mut ws = Workspace::new(n);
-    let rest = vec![Vec2::ZERO; n + 1];
-    system.evaluate(t, pos, &rest, &mut ws);
     let mut k = BandMatrix::zeros(2 * (n - 1), FREE_NODE_BANDWIDTH, FREE_NODE_BANDWIDTH);
-    let weights = TangentWeights {
-        stiffness: 1.0,
-        damping: 0.0,
-    };
-    let mut sink = FreeNodes {
-        matrix: &mut k,
-        elements: n,
-    };
-    add_tangent(system, t, pos, &rest, &ws, weights, &mut sink);
+    add_stiffness_at_rest(
+        system,
+        pos,
+        t,
+        &mut FreeNodes {
+            matrix: &mut k,
+            elements: n,
+        },
+    );
     k
 }
 

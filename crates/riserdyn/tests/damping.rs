@@ -17,21 +17,11 @@ const EA: f64 = 1e7;
 /// between pins 100 m apart at y = −100 (so taut), with damping `damping`; no drag,
 /// no bending. Returns the case and its straight equilibrium.
 fn taut_bar(elements: usize, damping: AxialDamping) -> (Case, Vec<Vec2>) {
-    let mut case = common::paper_case();
-    let area = PI * 0.396_f64.powi(2) / 4.0;
-    case.riser.mesh = Mesh::Uniform { elements };
-    case.riser.length = 99.9;
+    let (mut case, pos) = common::straight_line(elements, 99.9);
     case.riser.axial_stiffness = EA;
     case.riser.bending_stiffness = 0.0;
-    case.riser.mass_per_length = 1024.0 * area;
     case.riser.drag_coefficient = 0.0;
     case.riser.damping = damping;
-    case.ends.bottom = Vec2::new(0.0, -100.0);
-    case.ends.top = Vec2::new(100.0, -100.0);
-    case.waves = None;
-    let pos = (0..=elements)
-        .map(|i| Vec2::new(100.0 * i as f64 / elements as f64, -100.0))
-        .collect();
     (case, pos)
 }
 

@@ -11,20 +11,9 @@ use riserdyn::{Simulation, Vec2};
 /// A weightless straight line of `elements` elements between pins 100 m apart at
 /// y = −100, unstretched length `length`, axial stiffness 1e7 N, bending `ej`.
 fn straight(elements: usize, length: f64, ej: f64) -> (Case, Vec<Vec2>) {
-    let mut case = common::paper_case();
-    let area = std::f64::consts::PI * 0.396_f64.powi(2) / 4.0;
-    case.riser.mesh = Mesh::Uniform { elements };
-    case.riser.length = length;
+    let (mut case, pos) = common::straight_line(elements, length);
     case.riser.axial_stiffness = 1e7;
     case.riser.bending_stiffness = ej;
-    // Neutrally buoyant: no weight, so the line is straight.
-    case.riser.mass_per_length = 1024.0 * area;
-    case.ends.bottom = Vec2::new(0.0, -100.0);
-    case.ends.top = Vec2::new(100.0, -100.0);
-    case.waves = None;
-    let pos = (0..=elements)
-        .map(|i| Vec2::new(100.0 * i as f64 / elements as f64, -100.0))
-        .collect();
     (case, pos)
 }
 

@@ -21,6 +21,44 @@ fn case(poisson_ratio: f64, seabed: bool, contents: bool) -> Case {
     c
 }
 
+/// Compares `matrix` (blocks of the 13 nodes of the 12-element riser) with central
+/// differences of the free nodes' forces, perturbing each free degree of freedom by
+/// ±`h` in the state `forces` receives (node index, component, offset): returns the
+/// largest difference and the largest entry.
+fn against_central_differences(
+    matrix: &Dense,
+    h: f64,
+    mut forces: impl FnMut(usize, usize, f64) -> Vec<Vec2>,
+) -> (f64, f64) {
+    let (mut worst, mut size): (f64, f64) = (0.0, 0.0);
+    // Free degrees of freedom only (the pins sit on the seabed's kink).
+    for dof in 2..24 {
+        let fp = forces(dof / 2, dof % 2, h);
+        let fm = forces(dof / 2, dof % 2, -h);
+        for (i, (plus, minus)) in fp.iter().zip(&fm).enumerate().take(12).skip(1) {
+            let d = (*plus - *minus) * (-0.5 / h);
+            worst = worst
+                .max((d.x - matrix.get(2 * i, dof)).abs())
+                .max((d.y - matrix.get(2 * i + 1, dof)).abs());
+            size = size
+                .max(matrix.get(2 * i, dof).abs())
+                .max(matrix.get(2 * i + 1, dof).abs());
+        }
+    }
+    (worst, size)
+}
+
+/// `v` with component `axis` (0: x, 1: y) of node `node` moved by `d`.
+fn bumped(v: &[Vec2], node: usize, axis: usize, d: f64) -> Vec<Vec2> {
+    let mut v = v.to_vec();
+    if axis == 0 {
+        v[node].x += d
+    } else {
+        v[node].y += d
+    }
+    v
+}
+
 #[test]
 fn analytic_tangent_matches_finite_differences() {
     for (nu, seabed, contents) in [(0.5, false, false), (0.0, false, true), (0.3, true, true)] {
@@ -36,33 +74,10 @@ fn analytic_tangent_matches_finite_differences() {
         let k = tangent_stiffness(system, &pos, 0.0);
         let mut ws = Workspace::new(12);
         let zero = vec![Vec2::ZERO; 13];
-        let (mut worst, mut size): (f64, f64) = (0.0, 0.0);
-        // Free degrees of freedom only (the pins sit on the seabed's kink).
-        for dof in 2..24 {
-            let h = 1e-5;
-            let bump = |p: &mut Vec<Vec2>, d: f64| {
-                if dof % 2 == 0 {
-                    p[dof / 2].x += d
-                } else {
-                    p[dof / 2].y += d
-                }
-            };
-            let mut p = pos.clone();
-            bump(&mut p, h);
-            system.evaluate(0.0, &p, &zero, &mut ws);
-            let fp: Vec<Vec2> = ws.force.clone();
-            bump(&mut p, -2.0 * h);
-            system.evaluate(0.0, &p, &zero, &mut ws);
-            for (i, (plus, minus)) in fp.iter().zip(&ws.force).enumerate().take(12).skip(1) {
-                let d = (*plus - *minus) * (-0.5 / h);
-                worst = worst
-                    .max((d.x - k.get(2 * i, dof)).abs())
-                    .max((d.y - k.get(2 * i + 1, dof)).abs());
-                size = size
-                    .max(k.get(2 * i, dof).abs())
-                    .max(k.get(2 * i + 1, dof).abs());
-            }
-        }
+        let (worst, size) = against_central_differences(&k, 1e-5, |node, axis, d| {
+            system.evaluate(0.0, &bumped(&pos, node, axis, d), &zero, &mut ws);
+            ws.force.clone()
+        });
         // Left out of K by design: the internal friction loss depends on the stretched
         // length of the elements below, (1 − 2ν) ρ_m g J A_i per metre of stretch.
         let omitted = system.flow().map_or(0.0, |f| {
@@ -104,32 +119,10 @@ fn analytic_damping_matches_finite_differences_of_the_velocity() {
         damping: 1.0,
     };
     add_tangent(system, t, &pos, &vel, &ws, weights, &mut damping);
-    let (mut worst, mut size): (f64, f64) = (0.0, 0.0);
-    for dof in 2..24 {
-        let h = 1e-6;
-        let mut v = vel.clone();
-        let bump = |v: &mut Vec<Vec2>, d: f64| {
-            if dof % 2 == 0 {
-                v[dof / 2].x += d
-            } else {
-                v[dof / 2].y += d
-            }
-        };
-        bump(&mut v, h);
-        system.evaluate(t, &pos, &v, &mut ws);
-        let fp = ws.force.clone();
-        bump(&mut v, -2.0 * h);
-        system.evaluate(t, &pos, &v, &mut ws);
-        for (i, (plus, minus)) in fp.iter().zip(&ws.force).enumerate().take(12).skip(1) {
-            let d = (*plus - *minus) * (-0.5 / h);
-            worst = worst
-                .max((d.x - damping.get(2 * i, dof)).abs())
-                .max((d.y - damping.get(2 * i + 1, dof)).abs());
-            size = size
-                .max(damping.get(2 * i, dof).abs())
-                .max(damping.get(2 * i + 1, dof).abs());
-        }
-    }
+    let (worst, size) = against_central_differences(&damping, 1e-6, |node, axis, d| {
+        system.evaluate(t, &pos, &bumped(&vel, node, axis, d), &mut ws);
+        ws.force.clone()
+    });
     eprintln!("damping: worst {worst:.3e} N s/m against {size:.3e}");
     assert!(size > 1e3, "no damping assembled: {size}");
     assert!(worst < 1e-5 * size, "worst {worst} against {size}");

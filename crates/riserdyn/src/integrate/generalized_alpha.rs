@@ -143,7 +143,8 @@ pub struct GeneralizedAlpha {
     nominal_steps: u64,
     now: Point,
     previous: Point,
-    /// The start of the step being tried, to retry it from.
+    /// The start of a half step being tried, to retry it from (a whole step starts
+    /// at `previous`).
     saved: Point,
     t_out: f64,
     y_out: Vec<f64>,
@@ -260,18 +261,30 @@ impl GeneralizedAlpha {
         t_next: f64,
         depth: u32,
     ) -> Result<(), IntegrationError> {
-        self.saved.clone_from(&self.now);
+        // The step's start: at depth 0 `previous` holds it already.
+        if depth > 0 {
+            self.saved.clone_from(&self.now);
+        }
         let h = t_next - self.now.t;
         match self.try_step(sys, h) {
             Ok(()) => {
-                let (now, start) = (&mut self.now, &self.saved);
+                let start = if depth == 0 {
+                    &self.previous
+                } else {
+                    &self.saved
+                };
+                let now = &mut self.now;
                 for ((j, a1), a0) in now.jerk.iter_mut().zip(&now.acc).zip(&start.acc) {
                     *j = (a1 - a0) / h;
                 }
                 Ok(())
             }
             Err(failure) => {
-                self.now.clone_from(&self.saved);
+                self.now.clone_from(if depth == 0 {
+                    &self.previous
+                } else {
+                    &self.saved
+                });
                 self.stats.rejected_steps += 1;
                 if depth >= MAX_HALVINGS {
                     return Err(if failure.non_finite {
@@ -384,11 +397,7 @@ impl GeneralizedAlpha {
             if correction <= self.settings.tolerance
                 || (eta < 1.0 && eta / (1.0 - eta) * correction <= self.settings.tolerance)
             {
-                if contraction.is_finite() {
-                    self.contraction = contraction;
-                } else {
-                    self.contraction = eta;
-                }
+                self.contraction = eta;
                 return Ok(());
             }
             if contraction > SLOW_CONTRACTION {

@@ -37,33 +37,19 @@ pub fn friction(
     -coefficient * normal * slip
 }
 
-/// Stiffness (N/m) and damping (N s/m) of the normal reaction on the vertical:
-/// −∂R/∂y = k_s D_e l and −∂R/∂ẏ = c_s D_e l while the soil pushes, zero otherwise
-/// (the derivative of [`normal_reaction`], same arguments).
+/// Stiffness (N/m) and damping (N s/m) of the normal reaction on the vertical while the
+/// soil pushes (the reaction of [`normal_reaction`] is positive; zero otherwise):
+/// −∂R/∂y = k_s D_e l and −∂R/∂ẏ = c_s D_e l, with the arguments of [`normal_reaction`].
 pub fn normal_reaction_tangent(
     stiffness: f64,
     damping: f64,
     diameter: f64,
     tributary: f64,
-    penetration: f64,
-    vertical_velocity: f64,
 ) -> (f64, f64) {
-    let pushing = normal_reaction(
-        stiffness,
-        damping,
-        diameter,
-        tributary,
-        penetration,
-        vertical_velocity,
-    ) > 0.0;
-    if pushing {
-        (
-            stiffness * diameter * tributary,
-            damping * diameter * tributary,
-        )
-    } else {
-        (0.0, 0.0)
-    }
+    (
+        stiffness * diameter * tributary,
+        damping * diameter * tributary,
+    )
 }
 
 /// The derivatives of [`friction`] F_x = −μ R s(v_x) as tangent entries: with the normal

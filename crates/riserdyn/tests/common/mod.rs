@@ -54,6 +54,24 @@ pub fn paper_case() -> Case {
     }
 }
 
+/// The paper's riser made neutrally buoyant (no weight, so straight) and laid as
+/// `elements` equal elements of unstretched length `length` (m) between pins 100 m
+/// apart at y = −100 m, in still water; with its straight node positions.
+pub fn straight_line(elements: usize, length: f64) -> (Case, Vec<Vec2>) {
+    let mut case = paper_case();
+    let area = std::f64::consts::PI * 0.396_f64.powi(2) / 4.0;
+    case.riser.mesh = Mesh::Uniform { elements };
+    case.riser.length = length;
+    case.riser.mass_per_length = 1024.0 * area;
+    case.ends.bottom = Vec2::new(0.0, -100.0);
+    case.ends.top = Vec2::new(100.0, -100.0);
+    case.waves = None;
+    let pos = (0..=elements)
+        .map(|i| Vec2::new(100.0 * i as f64 / elements as f64, -100.0))
+        .collect();
+    (case, pos)
+}
+
 /// The paper's seabed at the lower pin's depth, with the documented defaults.
 pub fn paper_seabed() -> Seabed {
     Seabed {
