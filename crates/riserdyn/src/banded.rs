@@ -4,10 +4,26 @@
 //! factors keep `kl` sub-diagonals in L and `kl + ku` super-diagonals in U, and cost
 //! O(n kl (kl + ku)) to compute and O(n (2 kl + ku)) to apply.
 //!
+//! The pivots are chosen by threshold partial pivoting ([`DIAGONAL_THRESHOLD`]), which
+//! keeps the diagonal entry where it is not much smaller than the column's largest. On
+//! the riser's Newton matrix (the mass plus stiffness of a chain, close to symmetric
+//! positive definite) no row is then interchanged, U keeps only `ku` super-diagonals
+//! and the solve runs on contiguous rows of both factors at O(n (kl + ku)).
+//!
 //! The riser's Newton matrix is such a matrix: a free node couples to the nodes up to two
 //! away (through bending), so with (x, y) interleaved kl = ku = 5. For that shape this
 //! dense-in-band factorisation runs several times faster than a general sparse LU
 //! (`cargo bench -p riserdyn --bench simulation -- newton_matrix`, BENCHMARKS.md).
+
+/// Threshold partial pivoting: the diagonal entry stays the pivot while it is at least
+/// this fraction of the largest entry of its column below the diagonal (Duff, Erisman &
+/// Reid, *Direct Methods for Sparse Matrices*, 2nd ed., 2017, §4.7: the growth per step
+/// is then bounded by 1 + 1/u, and u = 0.1 is their usual choice). Symmetric positive
+/// definite matrices, whose LU needs no interchange at all (Golub & Van Loan, §4.2),
+/// often have a sub-diagonal entry a hair larger than the diagonal one after
+/// elimination; plain partial pivoting would interchange those rows and double U's
+/// bandwidth.
+pub const DIAGONAL_THRESHOLD: f64 = 0.1;
 
 /// A square band matrix of order `n` with `kl` sub- and `ku` super-diagonals, stored by
 /// rows with room for the fill-in of pivoting (each row holds the columns from
@@ -93,6 +109,7 @@ impl BandMatrix {
         let mut lu = BandLu {
             m: self.clone(),
             pivot: vec![0; self.n],
+            interchanged: false,
             inverse_diagonal: vec![0.0; self.n],
         };
         lu.factorize_in_place()?;
@@ -105,6 +122,9 @@ impl BandMatrix {
 pub struct BandLu {
     m: BandMatrix,
     pivot: Vec<usize>,
+    /// Whether any row was interchanged (otherwise `pivot[k] == k` and U has only `ku`
+    /// super-diagonals).
+    interchanged: bool,
     /// 1 / U_ii: a multiplication in the back substitution, off its dependency chain.
     inverse_diagonal: Vec<f64>,
 }
@@ -128,17 +148,30 @@ impl BandLu {
                 a[at(i, j)] = 0.0;
             }
         }
+        self.interchanged = false;
         for k in 0..n {
             let last_row = (k + kl).min(n - 1);
-            let last_col = (k + kl + ku).min(n - 1);
-            let p = (k..=last_row)
+            let largest = (k..=last_row)
                 .max_by(|&r, &s| a[at(r, k)].abs().total_cmp(&a[at(s, k)].abs()))
                 .unwrap_or(k);
+            let p = if a[at(k, k)].abs() >= DIAGONAL_THRESHOLD * a[at(largest, k)].abs() {
+                k
+            } else {
+                largest
+            };
             self.pivot[k] = p;
             if a[at(p, k)] == 0.0 || !a[at(p, k)].is_finite() {
                 return Err(SingularMatrix { column: k });
             }
+            // Until the first interchange every row i ends at column i + ku, and so do the
+            // updates; after it, fill-in may reach kl columns further.
+            let last_col = if self.interchanged || p != k {
+                (k + kl + ku).min(n - 1)
+            } else {
+                (k + ku).min(n - 1)
+            };
             if p != k {
+                self.interchanged = true;
                 for j in k..=last_col {
                     a.swap(at(k, j), at(p, j));
                 }
@@ -155,11 +188,44 @@ impl BandLu {
                 }
             }
         }
+        // U's rows scaled by 1 / U_ii, for the back substitution.
+        let upper = if self.interchanged { kl + ku } else { ku };
+        for i in 0..n {
+            let last = (i + upper).min(n - 1);
+            let inv = self.inverse_diagonal[i];
+            for j in (i + 1)..=last {
+                a[at(i, j)] *= inv;
+            }
+        }
         Ok(())
     }
 
     /// Solves A x = b in place (`b` becomes x).
     pub fn solve_in_place(&self, b: &mut [f64]) {
+        if self.interchanged {
+            self.solve_interchanged(b);
+        } else {
+            self.solve_unpivoted(b);
+        }
+    }
+
+    /// The solve without interchanges: row i of L holds columns i − kl .. i and row i of
+    /// U columns i ..= i + ku, each contiguous.
+    fn solve_unpivoted(&self, b: &mut [f64]) {
+        let (n, kl, ku) = (self.m.n, self.m.kl, self.m.ku);
+        let w = self.m.width();
+        let a = &self.m.a;
+        for i in 1..n {
+            let first = i.saturating_sub(kl);
+            let row = &a[i * w + kl - (i - first)..i * w + kl];
+            let (near, far) = row.split_last().expect("i ≥ 1");
+            b[i] = substitute(b[i], (*near, b[i - 1]), far.iter().zip(&b[first..i - 1]));
+        }
+        self.back_substitute(b, ku);
+    }
+
+    /// The solve with the row interchanges of partial pivoting (LAPACK's `dgbtrs`).
+    fn solve_interchanged(&self, b: &mut [f64]) {
         let (n, kl, ku) = (self.m.n, self.m.kl, self.m.ku);
         let w = self.m.width();
         let a = &self.m.a;
@@ -176,20 +242,33 @@ impl BandLu {
                 }
             }
         }
-        // U: row i holds columns i ..= i + kl + ku contiguously from i w + kl.
-        for i in (0..n).rev() {
-            let last = (i + kl + ku).min(n - 1);
-            let row = &a[i * w + kl..=i * w + kl + (last - i)];
-            // Farthest columns first: the term of b[i + 1], solved just before, comes
-            // last, so the sum's dependency chain from one row to the next stays short.
-            let s: f64 = row[1..]
-                .iter()
-                .zip(&b[i + 1..=last])
-                .rev()
-                .fold(0.0, |acc, (u, x)| acc + u * x);
-            b[i] = (b[i] - s) * self.inverse_diagonal[i];
+        self.back_substitute(b, kl + ku);
+    }
+
+    /// Solves U x = b in place, U with `upper` super-diagonals, its rows scaled by
+    /// 1 / U_ii (row i holds columns i + 1 ..= i + upper contiguously from i w + kl + 1).
+    fn back_substitute(&self, b: &mut [f64], upper: usize) {
+        let (n, kl) = (self.m.n, self.m.kl);
+        let w = self.m.width();
+        let a = &self.m.a;
+        let x = self.inverse_diagonal[n - 1] * b[n - 1];
+        b[n - 1] = x;
+        for i in (0..n - 1).rev() {
+            let last = (i + upper).min(n - 1);
+            let row = &a[i * w + kl + 1..=i * w + kl + (last - i)];
+            let (near, far) = row.split_first().expect("i < n − 1");
+            let bi = self.inverse_diagonal[i] * b[i];
+            b[i] = substitute(bi, (*near, b[i + 1]), far.iter().zip(&b[i + 2..=last]));
         }
     }
+}
+
+/// b − Σ u_j x_j − u x for the terms `far` of unknowns solved earlier and `near` = (u, x)
+/// of the one solved just before, subtracted last: one row's result then waits on the
+/// previous row's by one multiplication and one subtraction only.
+fn substitute<'a>(b: f64, near: (f64, f64), far: impl Iterator<Item = (&'a f64, &'a f64)>) -> f64 {
+    let s = far.fold(0.0, |acc, (u, x)| acc + u * x);
+    (b - s) - near.0 * near.1
 }
 
 #[cfg(test)]
@@ -226,6 +305,11 @@ mod tests {
             let mut b = vec![0.0; n];
             m.mul(&x, &mut b);
             let lu = m.factorize().unwrap();
+            // Both solves are exercised: a dominant diagonal needs no interchange, a
+            // small one does.
+            if n == 40 {
+                assert_eq!(lu.interchanged, d < 0.1, "kl {kl} ku {ku} d {d}");
+            }
             lu.solve_in_place(&mut b);
             let err = x
                 .iter()
@@ -245,6 +329,35 @@ mod tests {
                 assert!((sol[(i, 0)] - b[i]).abs() < 1e-9);
             }
         }
+    }
+
+    #[test]
+    fn a_stiff_chain_is_factored_without_interchanges() {
+        // M + K of a chain of unit springs with small masses, symmetric positive definite:
+        // after elimination each pivot is about 1 against a sub-diagonal −1, so plain
+        // partial pivoting would interchange rows at near-ties; the threshold keeps the
+        // diagonal, and the solve is as accurate.
+        let n = 200;
+        let mut m = BandMatrix::zeros(n, 1, 1);
+        for i in 0..n {
+            m.add(i, i, 2.0 + 1e-6);
+            if i + 1 < n {
+                m.add(i, i + 1, -1.0);
+                m.add(i + 1, i, -1.0);
+            }
+        }
+        let lu = m.factorize().unwrap();
+        assert!(!lu.interchanged);
+        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.1).cos()).collect();
+        let mut b = vec![0.0; n];
+        m.mul(&x, &mut b);
+        lu.solve_in_place(&mut b);
+        let err = x
+            .iter()
+            .zip(&b)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 1e-8, "{err}");
     }
 
     #[test]
