@@ -72,6 +72,9 @@ enum Command {
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
+        /// Run a study of more than 1000 cases.
+        #[arg(long)]
+        force: bool,
     },
     /// Static equilibrium and natural frequencies of a case (the embedded default case if
     /// none): prints frequencies and periods, writes modes.json (with the mode shapes)
@@ -136,7 +139,8 @@ fn main() -> ExitCode {
             out,
             jobs,
             quiet,
-        } => run_study(&study, out, jobs, quiet),
+            force,
+        } => run_study(&study, out, jobs, quiet, force),
         Command::Modes {
             case,
             count,
@@ -280,8 +284,15 @@ fn run_study(
     out: Option<PathBuf>,
     jobs: Option<usize>,
     quiet: bool,
+    force: bool,
 ) -> Result<(), Failure> {
-    let study = riserdyn_io::study::load_study(name).map_err(|e| input(anyhow::anyhow!("{e}")))?;
+    use riserdyn_io::study::{load_study, CaseLimit};
+    let limit = if force {
+        CaseLimit::Unlimited
+    } else {
+        CaseLimit::Capped
+    };
+    let study = load_study(name, limit).map_err(|e| input(anyhow::anyhow!("{e}")))?;
     let out = out.unwrap_or_else(|| PathBuf::from(format!("study-{}", study.name)));
     let jobs = jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))

@@ -1670,7 +1670,7 @@ pub(crate) mod tests {
     use crate::study::forcing_frequencies;
     use riserdyn::post::collect::Collector;
     use riserdyn::RunReport;
-    use riserdyn_io::study::load_study_str;
+    use riserdyn_io::study::{load_study_str, CaseLimit};
     use std::f64::consts::PI;
 
     /// A deterministic pseudo-random sequence, uniform in [-1, 1).
@@ -1806,7 +1806,7 @@ set = ["contents.slug_wavelength=2.44", "seabed.depth=555"]
     /// A hand-made outcome of `STUDY`: 60 s of synthetic end tensions at 0.1 s, fields
     /// and configurations, no simulation.
     pub(crate) fn synthetic() -> (Study, StudyOutcome) {
-        let study = load_study_str(STUDY, "synthetic.toml", None).unwrap();
+        let study = load_study_str(STUDY, "synthetic.toml", None, CaseLimit::Capped).unwrap();
         let cases = study
             .cases
             .iter()

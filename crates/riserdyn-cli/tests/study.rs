@@ -22,6 +22,11 @@ set = ["contents.slug_model=inclination"]
 [[case]]
 name = "TB7"
 set = ["contents.model=none", "seabed.depth=555"]
+
+[[sweep]]
+name = "mesh"
+set = ["contents.model=none"]
+parameters = [{ key = "riser.elements", values = [40, 60] }]
 "#;
 
 fn study(dir: &Path, jobs: &str, out: &str) {
@@ -47,7 +52,7 @@ fn results_are_identical_whatever_the_number_of_threads() {
     std::fs::write(dir.path().join("small.toml"), STUDY).unwrap();
     study(dir.path(), "1", "one");
     study(dir.path(), "2", "two");
-    for case in ["T2", "T5", "TB7"] {
+    for case in ["T2", "T5", "TB7", "mesh_elements-40", "mesh_elements-60"] {
         for file in ["timeseries.csv", "fields.nc"] {
             let a = std::fs::read(dir.path().join("one").join(case).join(file)).unwrap();
             let b = std::fs::read(dir.path().join("two").join(case).join(file)).unwrap();
@@ -55,7 +60,8 @@ fn results_are_identical_whatever_the_number_of_threads() {
             assert!(a == b, "{case}/{file} differs between 1 and 2 threads");
         }
     }
-    assert!(dir.path().join("one/study/report.md").exists());
+    let report = std::fs::read_to_string(dir.path().join("one/study/report.md")).unwrap();
+    assert!(report.contains("mesh_elements-60"));
 }
 
 #[test]
@@ -75,6 +81,28 @@ fn a_bad_study_is_refused_before_anything_runs() {
     assert_eq!(o.status.code(), Some(2), "{e}");
     assert!(
         e.contains("case TB7") && e.contains("contents.model"),
+        "{e}"
+    );
+    assert!(!dir.path().join("o").exists());
+}
+
+#[test]
+fn a_bad_sweep_is_refused_with_its_line_key_and_value() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("bad.toml"),
+        STUDY.replace("values = [40, 60]", "start = 40, stop = 60, step = -10"),
+    )
+    .unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_riserdyn"))
+        .current_dir(dir.path())
+        .args(["study", "bad.toml", "--out", "o", "--quiet"])
+        .output()
+        .unwrap();
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(
+        e.contains("line 23") && e.contains("riser.elements") && e.contains("step = -10"),
         "{e}"
     );
     assert!(!dir.path().join("o").exists());

@@ -14,13 +14,34 @@
 //! set = ["contents.slug_wavelength=2.44"]
 //! ```
 //!
+//! A study may also sweep parameters: each `[[sweep]]` expands into cases, one per
+//! combination of its parameters' values, named by them:
+//!
+//! ```toml
+//! [[sweep]]
+//! name = "T3"                      # the cases are T3_elements-80, T3_elements-160, ...
+//! description = "T3 on finer meshes"
+//! set = ["contents.slug_wavelength=7.80"]   # for every case of the sweep, after the study's
+//! combine = "product"              # every combination (default), or "zip": side by side
+//! parameters = [
+//!   { key = "riser.elements", values = [80, 160, 320] },
+//!   # or a range, stop included: start + i step for i = 0, 1, ... while <= stop
+//!   { key = "contents.slug_wavelength", label = "Ls", start = 4.0, stop = 10.0, step = 0.5 },
+//! ]
+//! ```
+//!
+//! Explicit `[[case]]`s come first, then each sweep's cases in file order, the last
+//! parameter varying fastest. A study of more than [`MAX_CASES`] cases is refused unless
+//! the caller allows it (`riserdyn study --force`).
+//!
 //! Every case is loaded and validated before anything runs; an error names the study
-//! file and the case. Built-in studies (`paper`, `paper-corrected`) are the files in
+//! file and the case (a sweep's errors also the line). Built-in studies (`paper`, `paper-corrected`) are the files in
 //! `cases/studies/`, embedded in the program.
 
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
+use toml::Spanned;
 
 use crate::case::{default_case_text, load_case_str, LoadedCase};
 
@@ -47,8 +68,66 @@ struct RawStudy {
     start_up: f64,
     #[serde(default)]
     snapshots: Vec<f64>,
-    #[serde(rename = "case")]
+    #[serde(rename = "case", default)]
     cases: Vec<RawCase>,
+    #[serde(rename = "sweep", default)]
+    sweeps: Vec<Spanned<RawSweep>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSweep {
+    name: String,
+    #[serde(default)]
+    description: String,
+    #[serde(default)]
+    set: Vec<String>,
+    #[serde(default)]
+    combine: Combine,
+    parameters: Vec<Spanned<RawParameter>>,
+}
+
+/// How a sweep combines its parameters' values.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+enum Combine {
+    /// Every combination (the Cartesian product).
+    #[default]
+    Product,
+    /// The i-th value of every parameter together; all have the same number of values.
+    Zip,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawParameter {
+    key: String,
+    #[serde(default)]
+    label: Option<String>,
+    #[serde(default)]
+    values: Option<Vec<toml::Value>>,
+    #[serde(default)]
+    start: Option<toml::Value>,
+    #[serde(default)]
+    stop: Option<toml::Value>,
+    #[serde(default)]
+    step: Option<toml::Value>,
+}
+
+/// A study of more cases than this is refused unless the caller allows it.
+pub const MAX_CASES: usize = 1000;
+
+/// No sweep expands beyond this many cases, allowed or not (a typo in a range's step
+/// must not fill the memory with case names).
+const HARD_LIMIT: usize = 1_000_000;
+
+/// Whether a study may have more than [`MAX_CASES`] cases.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CaseLimit {
+    /// At most [`MAX_CASES`].
+    Capped,
+    /// Any number (`--force`).
+    Unlimited,
 }
 
 #[derive(Debug, Deserialize)]
@@ -63,6 +142,160 @@ struct RawCase {
 
 fn default_base() -> String {
     "default".into()
+}
+
+/// Whether `name` can name a case (and its results directory).
+fn valid_case_name(name: &str) -> bool {
+    !name.is_empty()
+        && name != "study"
+        && name
+            .chars()
+            .all(|ch| ch.is_ascii_alphanumeric() || "-_.".contains(ch))
+}
+
+/// 1-based line of byte `offset` in `text`.
+fn line_at(text: &str, offset: usize) -> usize {
+    text[..offset.min(text.len())].matches('\n').count() + 1
+}
+
+/// A value as it appears in a case name: integers and strings as they are, floats in
+/// their shortest form (7.8, 160, -0.5).
+fn name_part(v: &toml::Value) -> String {
+    match v {
+        toml::Value::String(s) => s.clone(),
+        toml::Value::Float(x) => format!("{x}"),
+        other => other.to_string(),
+    }
+}
+
+/// The values of one parameter: its list, or its range start + i step, i = 0, 1, ...
+/// up to stop (included, within 1e-9 of a step). A range of integers stays integer;
+/// float values are rounded to 12 decimals so that 0.4 + 3 × 0.01 is 0.43.
+fn parameter_values(p: &RawParameter) -> Result<Vec<toml::Value>, String> {
+    let key = &p.key;
+    match (&p.values, &p.start, &p.stop, &p.step) {
+        (Some(values), None, None, None) => {
+            if values.is_empty() {
+                return Err(format!(
+                    "parameter {key}: values = []: expected at least one value"
+                ));
+            }
+            Ok(values.clone())
+        }
+        (None, Some(start), Some(stop), Some(step)) => {
+            let number = |what: &str, v: &toml::Value| match v {
+                toml::Value::Integer(i) => Ok(*i as f64),
+                toml::Value::Float(x) if x.is_finite() => Ok(*x),
+                _ => Err(format!(
+                    "parameter {key}: {what} = {v}: expected a finite number"
+                )),
+            };
+            let (a, b, h) = (
+                number("start", start)?,
+                number("stop", stop)?,
+                number("step", step)?,
+            );
+            if h <= 0.0 {
+                return Err(format!(
+                    "parameter {key}: step = {step}: expected a step > 0"
+                ));
+            }
+            if b < a {
+                return Err(format!(
+                    "parameter {key}: start = {start}, stop = {stop}: the range is empty (expected stop >= start)"
+                ));
+            }
+            let count = ((b - a) / h + 1e-9).floor() + 1.0;
+            if count > HARD_LIMIT as f64 {
+                return Err(format!(
+                    "parameter {key}: start = {start}, stop = {stop}, step = {step} gives {count} values: expected at most {HARD_LIMIT}"
+                ));
+            }
+            let integers = [start, stop, step].iter().all(|v| v.is_integer());
+            Ok((0..count as usize)
+                .map(|i| {
+                    let x = a + i as f64 * h;
+                    if integers {
+                        toml::Value::Integer(x.round() as i64)
+                    } else {
+                        let rounded = format!("{x:.12}").parse::<f64>().unwrap_or(x);
+                        toml::Value::Float(rounded)
+                    }
+                })
+                .collect())
+        }
+        _ => Err(format!(
+            "parameter {key}: expected either values = [...] or all of start, stop and step"
+        )),
+    }
+}
+
+/// The cases of one sweep: (name, its overrides), before loading.
+fn expand_sweep(sweep: &RawSweep, text: &str) -> Result<Vec<(String, Vec<String>)>, String> {
+    if sweep.parameters.is_empty() {
+        return Err("parameters = []: a sweep needs at least one parameter".into());
+    }
+    let mut columns = Vec::with_capacity(sweep.parameters.len());
+    for p in &sweep.parameters {
+        let at = |m: String| format!("line {}: {m}", line_at(text, p.span().start));
+        let values = parameter_values(p.get_ref()).map_err(at)?;
+        let label = p.get_ref().label.clone().unwrap_or_else(|| {
+            p.get_ref()
+                .key
+                .rsplit('.')
+                .next()
+                .unwrap_or_default()
+                .to_string()
+        });
+        columns.push((p.get_ref().key.clone(), label, values));
+    }
+    let combinations: Vec<Vec<usize>> = match sweep.combine {
+        Combine::Zip => {
+            let n = columns[0].2.len();
+            if let Some((key, _, v)) = columns.iter().find(|c| c.2.len() != n) {
+                return Err(format!(
+                    "combine = \"zip\": parameter {key} has {} values, {} has {n}: expected the same number",
+                    v.len(),
+                    columns[0].0
+                ));
+            }
+            (0..n).map(|i| vec![i; columns.len()]).collect()
+        }
+        Combine::Product => {
+            let total: f64 = columns.iter().map(|c| c.2.len() as f64).product();
+            if total > HARD_LIMIT as f64 {
+                return Err(format!(
+                    "the product of the parameters' values gives {total} cases: expected at most {HARD_LIMIT}"
+                ));
+            }
+            let mut all = vec![vec![]];
+            for (_, _, values) in &columns {
+                all = all
+                    .into_iter()
+                    .flat_map(|prefix: Vec<usize>| {
+                        (0..values.len()).map(move |i| {
+                            let mut next = prefix.clone();
+                            next.push(i);
+                            next
+                        })
+                    })
+                    .collect();
+            }
+            all
+        }
+    };
+    Ok(combinations
+        .into_iter()
+        .map(|indices| {
+            let mut name = sweep.name.clone();
+            let mut overrides = sweep.set.clone();
+            for ((key, label, values), i) in columns.iter().zip(indices) {
+                name.push_str(&format!("_{label}-{}", name_part(&values[i])));
+                overrides.push(format!("{key}={}", values[i]));
+            }
+            (name, overrides)
+        })
+        .collect())
 }
 
 /// One case of a study, loaded and validated.
@@ -128,29 +361,62 @@ pub enum StudyError {
 
 /// Loads the built-in study `name_or_path` if there is one by that name, else the study
 /// file at that path.
-pub fn load_study(name_or_path: &str) -> Result<Study, StudyError> {
+pub fn load_study(name_or_path: &str, limit: CaseLimit) -> Result<Study, StudyError> {
     if let Some((name, text)) = BUILT_IN.iter().find(|(n, _)| *n == name_or_path) {
-        return load_study_str(text, &format!("built-in study {name}"), None);
+        return load_study_str(text, &format!("built-in study {name}"), None, limit);
     }
     let path = Path::new(name_or_path);
     let text = std::fs::read_to_string(path).map_err(|source| StudyError::Read {
         path: path.into(),
         source,
     })?;
-    load_study_str(&text, &path.display().to_string(), path.parent())
+    load_study_str(&text, &path.display().to_string(), path.parent(), limit)
 }
 
 /// Loads a study from its text; `dir` resolves a relative `base` case file.
-pub fn load_study_str(text: &str, origin: &str, dir: Option<&Path>) -> Result<Study, StudyError> {
+pub fn load_study_str(
+    text: &str,
+    origin: &str,
+    dir: Option<&Path>,
+    limit: CaseLimit,
+) -> Result<Study, StudyError> {
     let format = |message: String| StudyError::Format {
         origin: origin.into(),
         message,
     };
     let raw: RawStudy = toml::from_str(text).map_err(|e| format(e.to_string()))?;
-    if raw.cases.is_empty() {
+    if raw.cases.is_empty() && raw.sweeps.is_empty() {
         return Err(format(
-            "no [[case]]: a study needs at least one case".into(),
+            "no [[case]] and no [[sweep]]: a study needs at least one case".into(),
         ));
+    }
+    // (name, description, the case's own overrides), explicit cases first.
+    let mut entries: Vec<(String, String, Vec<String>)> = raw
+        .cases
+        .into_iter()
+        .map(|c| (c.name, c.description, c.set))
+        .collect();
+    for sweep in &raw.sweeps {
+        let sw = sweep.get_ref();
+        let at_sweep = |m: String| {
+            format(format!(
+                "sweep {:?} (line {}): {m}",
+                sw.name,
+                line_at(text, sweep.span().start)
+            ))
+        };
+        let expanded = expand_sweep(sw, text).map_err(at_sweep)?;
+        entries.extend(
+            expanded
+                .into_iter()
+                .map(|(name, overrides)| (name, sw.description.clone(), overrides)),
+        );
+        if limit == CaseLimit::Capped && entries.len() > MAX_CASES {
+            return Err(format(format!(
+                "{} cases or more: expected at most {MAX_CASES} (riserdyn study --force runs more)",
+                entries.len()
+            )));
+        }
     }
     if !(raw.start_up.is_finite() && raw.start_up >= 0.0) {
         return Err(format(format!(
@@ -178,34 +444,29 @@ pub fn load_study_str(text: &str, origin: &str, dir: Option<&Path>) -> Result<St
         (text, path.display().to_string())
     };
     let mut names = std::collections::HashSet::new();
-    let mut cases = Vec::with_capacity(raw.cases.len());
-    for c in raw.cases {
-        let valid_name = !c.name.is_empty()
-            && c.name
-                .chars()
-                .all(|ch| ch.is_ascii_alphanumeric() || "-_.".contains(ch));
-        if !valid_name || c.name == "study" {
+    let mut cases = Vec::with_capacity(entries.len());
+    for (name, description, own) in entries {
+        if !valid_case_name(&name) {
             return Err(format(format!(
-                "case name {:?}: expected letters, digits, '-', '_' or '.' (it names a directory), not \"study\"",
-                c.name
+                "case name {name:?}: expected letters, digits, '-', '_' or '.' (it names a directory), not \"study\""
             )));
         }
-        if !names.insert(c.name.clone()) {
-            return Err(format(format!("case name {:?} appears twice", c.name)));
+        if !names.insert(name.clone()) {
+            return Err(format(format!("case name {name:?} appears twice")));
         }
-        let overrides: Vec<String> = raw.set.iter().chain(&c.set).cloned().collect();
+        let overrides: Vec<String> = raw.set.iter().chain(&own).cloned().collect();
         let mut loaded =
             load_case_str(&base_text, &base_origin, &overrides).map_err(|e| StudyError::Case {
                 origin: origin.into(),
-                case: c.name.clone(),
+                case: name.clone(),
                 error: Box::new(e),
             })?;
         // The case is named by the study: "<study> <case>" in its results.
-        loaded.case.name = format!("{} {}", raw.name, c.name);
+        loaded.case.name = format!("{} {}", raw.name, name);
         loaded.resolved["name"] = serde_json::Value::String(loaded.case.name.clone());
         cases.push(StudyCase {
-            name: c.name,
-            description: c.description,
+            name,
+            description,
             overrides,
             loaded,
         });
@@ -228,7 +489,7 @@ mod tests {
     #[test]
     fn built_in_studies_load_with_the_papers_fourteen_cases() {
         for (name, _) in BUILT_IN {
-            let s = load_study(name).unwrap();
+            let s = load_study(name, CaseLimit::Capped).unwrap();
             let names: Vec<&str> = s.cases.iter().map(|c| c.name.as_str()).collect();
             assert_eq!(
                 names,
@@ -281,26 +542,151 @@ mod tests {
     #[test]
     fn a_bad_case_is_named() {
         let text = "name = \"x\"\n[[case]]\nname = \"A\"\nset = [\"riser.length=-1\"]\n";
-        let e = load_study_str(text, "s.toml", None)
+        let e = load_study_str(text, "s.toml", None, CaseLimit::Capped)
             .unwrap_err()
             .to_string();
         assert!(
             e.contains("s.toml, case A") && e.contains("riser.length"),
             "{e}"
         );
-        let e = load_study_str("name = \"x\"\ncase = []\n", "s.toml", None)
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("no [[case]]"), "{e}");
+        let e = load_study_str(
+            "name = \"x\"\ncase = []\n",
+            "s.toml",
+            None,
+            CaseLimit::Capped,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("no [[case]] and no [[sweep]]"), "{e}");
         let dup = "name = \"x\"\n[[case]]\nname = \"A\"\n[[case]]\nname = \"A\"\n";
-        assert!(load_study_str(dup, "s.toml", None)
+        assert!(load_study_str(dup, "s.toml", None, CaseLimit::Capped)
             .unwrap_err()
             .to_string()
             .contains("twice"));
         let unknown = "name = \"x\"\nstartup = 3\n[[case]]\nname = \"A\"\n";
-        assert!(load_study_str(unknown, "s.toml", None)
+        assert!(load_study_str(unknown, "s.toml", None, CaseLimit::Capped)
             .unwrap_err()
             .to_string()
             .contains("startup"));
+    }
+
+    fn sweep_study(sweep: &str) -> Result<Study, StudyError> {
+        let text = format!("name = \"s\"\nset = [\"simulation.duration=10\"]\n{sweep}");
+        load_study_str(&text, "s.toml", None, CaseLimit::Capped)
+    }
+
+    #[test]
+    fn a_sweep_expands_into_named_cases_product_and_zip() {
+        let s = sweep_study(
+            "[[case]]\nname = \"A\"\n[[sweep]]\nname = \"m\"\ndescription = \"d\"\n\
+             set = [\"riser.elements=40\"]\nparameters = [\n\
+             { key = \"riser.elements\", values = [20, 30] },\n\
+             { key = \"contents.slug_wavelength\", label = \"Ls\", start = 4.0, stop = 4.3, step = 0.1 },\n]\n",
+        )
+        .unwrap();
+        let names: Vec<&str> = s.cases.iter().map(|c| c.name.as_str()).collect();
+        assert_eq!(
+            names,
+            [
+                "A",
+                "m_elements-20_Ls-4",
+                "m_elements-20_Ls-4.1",
+                "m_elements-20_Ls-4.2",
+                "m_elements-20_Ls-4.3",
+                "m_elements-30_Ls-4",
+                "m_elements-30_Ls-4.1",
+                "m_elements-30_Ls-4.2",
+                "m_elements-30_Ls-4.3",
+            ]
+        );
+        let c = &s.cases[7];
+        assert_eq!(c.description, "d");
+        // The sweep's value wins over its own `set`, which follows the study's.
+        assert_eq!(c.loaded.case.riser.element_count(), 30);
+        assert_eq!(c.loaded.case.simulation.duration, 10.0);
+        assert!(matches!(
+            c.loaded.case.contents,
+            riserdyn::model::Contents::Slug {
+                model: riserdyn::model::SlugModel::Constant { wavelength },
+                ..
+            } if wavelength == 4.2
+        ));
+        let z = sweep_study(
+            "[[sweep]]\nname = \"z\"\ncombine = \"zip\"\nparameters = [\n\
+             { key = \"riser.elements\", start = 20, stop = 40, step = 10 },\n\
+             { key = \"waves.height\", values = [1.0, 2.5, 4.0] },\n]\n",
+        )
+        .unwrap();
+        let names: Vec<&str> = z.cases.iter().map(|c| c.name.as_str()).collect();
+        assert_eq!(
+            names,
+            [
+                "z_elements-20_height-1",
+                "z_elements-30_height-2.5",
+                "z_elements-40_height-4"
+            ]
+        );
+    }
+
+    #[test]
+    fn bad_sweeps_are_refused_with_line_key_and_value() {
+        let param = |p: &str| {
+            sweep_study(&format!(
+                "[[sweep]]\nname = \"m\"\nparameters = [\n  {p},\n]\n"
+            ))
+            .unwrap_err()
+            .to_string()
+        };
+        let e = param("{ key = \"riser.elements\", start = 10, stop = 5, step = 1 }");
+        assert!(
+            e.contains("line 6") && e.contains("riser.elements") && e.contains("empty"),
+            "{e}"
+        );
+        let e = param("{ key = \"riser.elements\", start = 10, stop = 20, step = 0 }");
+        assert!(e.contains("step = 0") && e.contains("> 0"), "{e}");
+        let e = param("{ key = \"riser.elements\", values = [] }");
+        assert!(e.contains("values = []"), "{e}");
+        let e = param("{ key = \"riser.elements\", values = [10], step = 2 }");
+        assert!(e.contains("either values"), "{e}");
+        let e = param("{ key = \"riser.elemnts\", values = [10] }");
+        assert!(
+            e.contains("case m_elemnts-10") && e.contains("elemnts"),
+            "{e}"
+        );
+        let e = param("{ key = \"riser.elements\", values = [-3] }");
+        assert!(e.contains("riser.elements") && e.contains("-3"), "{e}");
+        let e = sweep_study(
+            "[[sweep]]\nname = \"z\"\ncombine = \"zip\"\nparameters = [\n\
+             { key = \"riser.elements\", values = [20, 30] },\n\
+             { key = \"waves.height\", values = [1.0] },\n]\n",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("zip") && e.contains("waves.height has 1 values"),
+            "{e}"
+        );
+        // Two sweeps making the same case.
+        let twice =
+            "[[sweep]]\nname = \"m\"\nparameters = [{ key = \"riser.elements\", values = [20] }]\n";
+        let e = sweep_study(&format!("{twice}{twice}"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("m_elements-20") && e.contains("twice"), "{e}");
+        // Too many cases without --force; a range that would fill the memory, even with.
+        let many = "[[sweep]]\nname = \"m\"\nparameters = [\n\
+                    { key = \"waves.height\", start = 0.001, stop = 2.0, step = 0.001 }]\n";
+        let e = sweep_study(many).unwrap_err().to_string();
+        assert!(e.contains("at most 1000") && e.contains("--force"), "{e}");
+        let huge = "[[sweep]]\nname = \"m\"\nparameters = [\n\
+                    { key = \"waves.height\", start = 0.0, stop = 1.0, step = 1e-9 }]\n";
+        let text = format!("name = \"s\"\n{huge}");
+        let e = load_study_str(&text, "s.toml", None, CaseLimit::Unlimited)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("1000000000 values") && e.contains("at most 1000000"),
+            "{e}"
+        );
     }
 }
