@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use riserdyn::modes::{natural_modes, slug_participation, Modes, Participation};
+use riserdyn::modes::{modes_up_to, natural_modes, slug_participation, Modes, Participation};
 use riserdyn::statics::{solve_statics, StaticSolution, StaticsOptions};
 use riserdyn::{Simulation, Vec2};
 use riserdyn_io::case::LoadedCase;
@@ -22,9 +22,17 @@ pub struct ModalAnalysis {
     pub slug_frequency: Option<f64>,
 }
 
+/// Models of up to this many degrees of freedom rank the slug load's participation over
+/// all their modes; larger ones over the modes below [`PARTICIPATION_SPAN`] times the
+/// highest forcing frequency (finding every mode costs O(N²), 6 s at 1094 elements).
+const ALL_MODES_DOFS: usize = 1000;
+/// See [`ALL_MODES_DOFS`].
+const PARTICIPATION_SPAN: f64 = 2.0;
+
 /// Statics (the simulation's own when it starts from it, else solved from the
 /// catenary), then the lowest `count` modes; the participation ranking uses every mode
-/// of the model (all 2(N − 1)) so that no driven mode is missed.
+/// of a model of up to [`ALL_MODES_DOFS`] degrees of freedom, so that no driven mode is
+/// missed, and of a larger one the modes up to twice the highest forcing frequency.
 pub fn analyse(sim: &Simulation, count: usize) -> Result<ModalAnalysis, String> {
     let case = sim.case();
     let statics = match sim.statics() {
@@ -36,7 +44,21 @@ pub fn analyse(sim: &Simulation, count: usize) -> Result<ModalAnalysis, String> 
         )
         .map_err(|e| e.to_string())?,
     };
-    let all = natural_modes(case, &statics.positions, usize::MAX).map_err(|e| e.to_string())?;
+    let dofs = 2 * (case.riser.element_count() - 1);
+    let span = if dofs <= ALL_MODES_DOFS {
+        f64::INFINITY
+    } else {
+        crate::study::forcing_frequencies(case)
+            .iter()
+            .map(|(_, f)| PARTICIPATION_SPAN * f)
+            .fold(0.0, f64::max)
+    };
+    let all = modes_up_to(case, &statics.positions, usize::MAX, span).map_err(|e| e.to_string())?;
+    let all = if all.frequencies.len() >= count {
+        all
+    } else {
+        natural_modes(case, &statics.positions, count).map_err(|e| e.to_string())?
+    };
     let participation = slug_participation(case, &statics.positions, &all);
     let slug_frequency = crate::study::forcing_frequencies(case)
         .into_iter()

@@ -1285,6 +1285,172 @@ fn findings(outcome: &StudyOutcome, numbers: &[CaseNumbers]) -> Vec<Finding> {
     ]
 }
 
+// ---- Mesh convergence ------------------------------------------------------------------
+
+/// The cases of a study that are one case on several meshes: a case `B` and the cases
+/// `B_elements-N` of a sweep over `riser.elements`, sorted coarse to fine.
+fn mesh_groups<'a>(
+    outcome: &'a StudyOutcome,
+    numbers: &'a [CaseNumbers],
+) -> Vec<(&'a str, Vec<(&'a CaseOutcome, &'a CaseNumbers)>)> {
+    let all: Vec<_> = outcome.cases.iter().zip(numbers).collect();
+    all.iter()
+        .filter(|(c, _)| !c.name.contains("_elements-"))
+        .filter_map(|&(base, n)| {
+            let prefix = format!("{}_elements-", base.name);
+            let mut group: Vec<_> = all
+                .iter()
+                .filter(|(c, _)| c.name.starts_with(&prefix))
+                .copied()
+                .collect();
+            if group.is_empty() {
+                return None;
+            }
+            group.push((base, n));
+            group.sort_by_key(|(c, _)| c.case.riser.element_count());
+            Some((base.name.as_str(), group))
+        })
+        .collect()
+}
+
+/// Observed order of convergence from three meshes refined by the ratio `r` each:
+/// log(|f1 − f2| / |f2 − f3|) / log r, when the differences shrink monotonically.
+pub fn observed_order(f: [f64; 3], r: f64) -> Option<f64> {
+    let (d1, d2) = (f[1] - f[0], f[2] - f[1]);
+    (d1 * d2 > 0.0 && d2.abs() < d1.abs()).then(|| (d1 / d2).ln() / r.ln())
+}
+
+/// Mesh convergence tables: for each case run on several meshes, the slug line of the
+/// top tension and the largest tension and moment ranges along the riser (with where
+/// they are), the change between the two finest meshes and the observed order.
+fn convergence_section(outcome: &StudyOutcome, numbers: &[CaseNumbers]) -> Vec<Block> {
+    let groups = mesh_groups(outcome, numbers);
+    if groups.is_empty() {
+        return Vec::new();
+    }
+    let mut blocks = vec![
+        Block::Heading(2, "Mesh convergence".into()),
+        Block::Para(
+            "Each case below ran on meshes of equal elements refined by a factor of about 2; \
+             the other settings are the same. Per quantity: its value on each mesh, the change \
+             between the two finest meshes in % of the finest value, and the observed order \
+             of convergence log(|f₁ − f₂| / |f₂ − f₃|) / log 2 where the differences shrink \
+             monotonically (— where they do not). The slug line is the amplitude of the top \
+             effective tension's spectrum at the slug frequency (constant-wavelength slugs)."
+                .into(),
+        ),
+    ];
+    type Quantity = (&'static str, fn(&CaseNumbers) -> Option<f64>, i32);
+    let quantities: [Quantity; 3] = [
+        (
+            "slug line of the top tension (kN)",
+            |n| line_amplitude(n, "slug"),
+            -3,
+        ),
+        (
+            "largest tension range (kN)",
+            |n| n.tension_range.map(|v| v.0),
+            -3,
+        ),
+        (
+            "largest moment range (kN m)",
+            |n| n.moment_range.map(|v| v.0),
+            MOMENT,
+        ),
+    ];
+    let mut summary_rows = Vec::new();
+    for (name, group) in &groups {
+        let rows = group
+            .iter()
+            .map(|(c, n)| {
+                let elements = c.case.riser.element_count();
+                vec![
+                    c.name.clone(),
+                    elements.to_string(),
+                    f(c.case.riser.length / elements as f64, -3),
+                    opt(line_amplitude(n, "slug"), -3),
+                    at(n.tension_range, -3),
+                    at(n.moment_range, MOMENT),
+                    f(c.wall_time, 2),
+                ]
+            })
+            .collect();
+        blocks.push(Block::Heading(3, name.to_string()));
+        blocks.push(table(
+            &[
+                "case",
+                "elements",
+                "element (m)",
+                "slug line (kN)",
+                "largest tension range (kN) at (m)",
+                "largest moment range (kN m) at (m)",
+                "run (s)",
+            ],
+            rows,
+        ));
+        let mut row = vec![name.to_string()];
+        for (_, get, _) in &quantities {
+            let values: Vec<Option<f64>> = group.iter().map(|(_, n)| get(n)).collect();
+            let k = values.len();
+            let change = match (values[k - 2], values[k - 1]) {
+                (Some(a), Some(b)) if b != 0.0 => format!("{:+.1} %", 100.0 * (b - a) / b),
+                _ => "—".into(),
+            };
+            let order = match values[..] {
+                [.., Some(a), Some(b), Some(c)] => {
+                    observed_order([a, b, c], 2.0).map_or("—".into(), |p| f(p, 2))
+                }
+                _ => "—".into(),
+            };
+            row.push(format!("{change}, order {order}"));
+        }
+        summary_rows.push(row);
+    }
+    blocks.push(Block::Heading(
+        3,
+        "Change between the two finest meshes".into(),
+    ));
+    let mut head = vec!["case"];
+    head.extend(quantities.iter().map(|q| q.0));
+    blocks.push(table(&head, summary_rows));
+    blocks
+}
+
+/// The paper's findings, the verdict of this study beside that of the study `paper`
+/// (the paper's 17.5 m mesh): a finding whose verdict changes was an artefact of what
+/// differs between the two studies.
+fn verdicts_beside(found: &[Finding], theirs: &[Value], path: &Path) -> Vec<Block> {
+    let rows = found
+        .iter()
+        .enumerate()
+        .map(|(i, x)| {
+            let t = theirs
+                .iter()
+                .find(|t| t["item"] == json!(i + 1))
+                .and_then(|t| t["verdict"].as_str())
+                .unwrap_or("—");
+            let changed = if t == x.verdict { "no" } else { "**yes**" };
+            vec![
+                (i + 1).to_string(),
+                x.title.to_string(),
+                t.to_string(),
+                x.verdict.to_string(),
+                changed.to_string(),
+            ]
+        })
+        .collect();
+    vec![
+        Block::Para(format!(
+            "Verdicts of this study beside those of the study `paper` ({}):",
+            path.display()
+        )),
+        table(
+            &["item", "finding", "study paper", "this study", "changed"],
+            rows,
+        ),
+    ]
+}
+
 // ---- Departures from the paper (study paper-corrected) ---------------------------------
 
 /// The summary.json of a `paper` study in a results directory next to `out` (preferring
@@ -1352,6 +1518,7 @@ fn departure_keys(file: &str) -> &'static [(&'static str, &'static str)] {
 }
 
 fn departure_note(
+    label: &str,
     fig: &Figure,
     here: &Value,
     reference: &Option<(PathBuf, Value)>,
@@ -1359,9 +1526,8 @@ fn departure_note(
 ) -> String {
     let Some((path, there)) = reference else {
         return format!(
-            "Departures from the paper (ν = 0.5, contents in the inertia): no results of the \
-             study `paper` next to this directory; run `riserdyn study paper --out {}` and then \
-             this study again to compare.",
+            "{label}: no results of the study `paper` next to this directory; run \
+             `riserdyn study paper --out {}` and then this study again to compare.",
             out.parent()
                 .filter(|p| !p.as_os_str().is_empty())
                 .unwrap_or(Path::new("."))
@@ -1412,8 +1578,7 @@ fn departure_note(
         })
         .collect();
     format!(
-        "Departures from the paper (ν = 0.5, contents in the inertia), this study vs `paper` \
-         ({}): {}.",
+        "{label}, this study vs `paper` ({}): {}.",
         path.display(),
         parts.join("; ")
     )
@@ -1447,16 +1612,19 @@ fn modes_section(outcome: &StudyOutcome) -> Vec<Block> {
     let mut rows = Vec::new();
     let mut answers = Vec::new();
     for c in &outcome.cases {
-        let Some(m) = &c.modal else {
-            rows.push(vec![
-                c.name.clone(),
-                "statics failed".into(),
-                String::new(),
-                String::new(),
-                String::new(),
-                String::new(),
-            ]);
-            continue;
+        let m = match &c.modal {
+            Ok(m) => m,
+            Err(why) => {
+                rows.push(vec![
+                    c.name.clone(),
+                    format!("no modes: {why}"),
+                    String::new(),
+                    String::new(),
+                    String::new(),
+                    String::new(),
+                ]);
+                continue;
+            }
         };
         let lowest = m
             .modes
@@ -1598,12 +1766,14 @@ pub fn write(dir: &Path, study: &Study, outcome: &StudyOutcome) -> io::Result<()
         "cases": cases,
         "findings": verdicts,
     });
-    let corrected = outcome.name == "paper-corrected";
-    let reference = if corrected {
-        reference_summary(out)
-    } else {
-        None
+    // Studies that are compared, figure by figure and finding by finding, with the
+    // study `paper` run next to them.
+    let departure = match outcome.name.as_str() {
+        "paper-corrected" => Some("Departures from the paper (ν = 0.5, contents in the inertia)"),
+        "paper-converged" => Some("On converged meshes"),
+        _ => None,
     };
+    let reference = departure.and_then(|_| reference_summary(out));
 
     let mut blocks = vec![
         Block::Heading(1, outcome.title.clone()),
@@ -1638,18 +1808,36 @@ pub fn write(dir: &Path, study: &Study, outcome: &StudyOutcome) -> io::Result<()
         "Each finding of the paper (Pollio & Mossa, results and conclusions), checked against the numbers above."
             .into(),
     ));
+    let reference_findings = reference
+        .as_ref()
+        .and_then(|(path, v)| Some((path, v["findings"].as_array()?.clone())));
+    if let (Some(_), Some((path, theirs))) = (departure, &reference_findings) {
+        blocks.extend(verdicts_beside(&found, theirs, path));
+    }
     for (i, x) in found.into_iter().enumerate() {
         blocks.push(Block::Heading(3, format!("{}. {}", i + 1, x.title)));
         blocks.push(Block::Para(format!("**{}**: {}", x.verdict, x.why)));
+        if let Some((_, theirs)) = &reference_findings {
+            if let Some(t) = theirs.iter().find(|t| t["item"] == json!(i + 1)) {
+                blocks.push(Block::Para(format!(
+                    "In the study `paper`: **{}**: {}",
+                    t["verdict"].as_str().unwrap_or("?"),
+                    t["why"].as_str().unwrap_or("")
+                )));
+            }
+        }
         blocks.extend(x.details);
     }
+    blocks.extend(convergence_section(outcome, &numbers));
     blocks.extend(modes_section(outcome));
     blocks.push(Block::Heading(2, "Figures".into()));
     for fig in &figs {
         blocks.push(Block::Heading(3, format!("{}: {}", fig.paper, fig.title)));
         blocks.push(Block::Figure(fig.file.clone(), fig.caption.clone()));
-        if corrected {
-            blocks.push(Block::Para(departure_note(fig, &summary, &reference, out)));
+        if let Some(label) = departure {
+            blocks.push(Block::Para(departure_note(
+                label, fig, &summary, &reference, out,
+            )));
         }
     }
     blocks.push(Block::Heading(2, "Study file".into()));
@@ -1765,6 +1953,21 @@ pub(crate) mod tests {
     }
 
     #[test]
+    fn observed_order_of_a_second_order_sequence() {
+        // f(h) = 3 + 0.5 h² on h = 4, 2, 1.
+        let f = |h: f64| 3.0 + 0.5 * h * h;
+        let p = observed_order([f(4.0), f(2.0), f(1.0)], 2.0).unwrap();
+        assert!((p - 2.0).abs() < 1e-12, "{p}");
+        // First order, from below.
+        let g = |h: f64| 3.0 - 0.5 * h;
+        let p = observed_order([g(4.0), g(2.0), g(1.0)], 2.0).unwrap();
+        assert!((p - 1.0).abs() < 1e-12, "{p}");
+        // Oscillating or growing differences have no order.
+        assert!(observed_order([1.0, 2.0, 1.5], 2.0).is_none());
+        assert!(observed_order([1.0, 1.1, 1.4], 2.0).is_none());
+    }
+
+    #[test]
     fn numbers_with_decimals_or_significant_digits() {
         assert_eq!(f(1301.04, 1), "1301.0");
         assert_eq!(f(0.0381234, MOMENT), "0.0381");
@@ -1864,7 +2067,7 @@ set = ["contents.slug_wavelength=2.44", "seabed.depth=555"]
                     wall_time: 0.5,
                     arc_length_node: arc,
                     laid_length: if c.name == "TB1" { 300.0 } else { 0.0 },
-                    modal: None,
+                    modal: Err("not computed".into()),
                 }
             })
             .collect();

@@ -44,8 +44,8 @@ pub struct CaseOutcome {
     /// The initial catenary's laid length on the seabed, m.
     pub laid_length: f64,
     /// Static equilibrium, the lowest natural modes, and (slug model 1) the modes the
-    /// slug load drives; `None` if statics failed.
-    pub modal: Option<crate::modes_cmd::ModalAnalysis>,
+    /// slug load drives; or why there are none.
+    pub modal: Result<crate::modes_cmd::ModalAnalysis, String>,
 }
 
 /// A whole study's results.
@@ -158,7 +158,7 @@ fn run_case(
         wall_time,
         arc_length_node: sim.arc_lengths(),
         laid_length: sim.catenary().laid_length(),
-        modal: crate::modes_cmd::analyse(&sim, 20).ok(),
+        modal: crate::modes_cmd::analyse(&sim, 20),
     })
 }
 

@@ -35,8 +35,9 @@
 //! the caller allows it (`riserdyn study --force`).
 //!
 //! Every case is loaded and validated before anything runs; an error names the study
-//! file and the case (a sweep's errors also the line). Built-in studies (`paper`, `paper-corrected`) are the files in
-//! `cases/studies/`, embedded in the program.
+//! file and the case (a sweep's errors also the line). Built-in studies (`paper`,
+//! `paper-corrected`, `paper-converged`) are the files in `cases/studies/`, embedded in
+//! the program.
 
 use std::path::{Path, PathBuf};
 
@@ -46,11 +47,15 @@ use toml::Spanned;
 use crate::case::{default_case_text, load_case_str, LoadedCase};
 
 /// The built-in studies: name and text.
-pub const BUILT_IN: [(&str, &str); 2] = [
+pub const BUILT_IN: [(&str, &str); 3] = [
     ("paper", include_str!("../../../cases/studies/paper.toml")),
     (
         "paper-corrected",
         include_str!("../../../cases/studies/paper-corrected.toml"),
+    ),
+    (
+        "paper-converged",
+        include_str!("../../../cases/studies/paper-converged.toml"),
     ),
 ];
 
@@ -490,7 +495,7 @@ mod tests {
     fn built_in_studies_load_with_the_papers_fourteen_cases() {
         for (name, _) in BUILT_IN {
             let s = load_study(name, CaseLimit::Capped).unwrap();
-            let names: Vec<&str> = s.cases.iter().map(|c| c.name.as_str()).collect();
+            let names: Vec<&str> = s.cases.iter().take(14).map(|c| c.name.as_str()).collect();
             assert_eq!(
                 names,
                 [
@@ -507,7 +512,7 @@ mod tests {
                     c.name
                 );
                 assert_eq!(case.simulation.duration, 400.0);
-                let paper = name == "paper";
+                let paper = name != "paper-corrected";
                 assert_eq!(
                     case.riser.poisson_ratio,
                     if paper { 0.0 } else { 0.5 },
@@ -536,6 +541,69 @@ mod tests {
                 matches!(s.cases[5].loaded.case.contents, Contents::Steady { density, .. } if density == 700.0)
             );
             assert_eq!(s.cases[6].loaded.case.contents, Contents::None);
+        }
+    }
+
+    #[test]
+    fn paper_converged_resolves_every_slug_with_the_papers_damping() {
+        use riserdyn::model::AxialDamping;
+        let s = load_study("paper-converged", CaseLimit::Capped).unwrap();
+        let paper = load_study("paper", CaseLimit::Capped).unwrap();
+        // c_a = 2 xi l sqrt(EA m') of the paper's mesh (docs/model.md).
+        let r = &paper.cases[1].loaded.case.riser;
+        let AxialDamping::ElementRatio { damping_ratio } = r.damping else {
+            panic!("the paper's damping is a ratio per element")
+        };
+        let l = r.length / r.element_count() as f64;
+        let c_a = 2.0 * damping_ratio * l * (r.axial_stiffness * r.mass_per_length).sqrt();
+        let shortest = |case: &riserdyn::model::Case| match &case.contents {
+            Contents::Slug {
+                model: SlugModel::Constant { wavelength },
+                ..
+            } => Some(*wavelength),
+            Contents::Slug {
+                model: SlugModel::Inclination { wavelength_min, .. },
+                ..
+            } => Some(*wavelength_min),
+            _ => None,
+        };
+        for c in &s.cases {
+            let case = &c.loaded.case;
+            let AxialDamping::Material { axial_damping } = case.riser.damping else {
+                panic!("{}: material damping expected", c.name)
+            };
+            assert!(
+                (axial_damping / c_a - 1.0).abs() < 1e-3,
+                "{} {axial_damping}",
+                c.name
+            );
+            let longest = case.riser.element_lengths().into_iter().fold(0.0, f64::max);
+            let limit = match (c.name.contains("_elements-"), shortest(case)) {
+                (false, Some(ls)) => ls / 4.0,
+                (false, None) => 2.0,
+                (true, Some(ls)) => ls / 2.0,
+                (true, None) => panic!("{}: a mesh sweep without slugs", c.name),
+            };
+            assert!(
+                longest <= limit + 1e-12,
+                "{}: {longest} m > {limit} m",
+                c.name
+            );
+        }
+        // Three meshes, each half the last, for T2, T3, T5 and their seabed twins.
+        for name in ["T2", "T3", "T5", "TB2", "TB3", "TB5"] {
+            let mut n: Vec<usize> = s
+                .cases
+                .iter()
+                .filter(|c| c.name == name || c.name.starts_with(&format!("{name}_elements-")))
+                .map(|c| c.loaded.case.riser.element_count())
+                .collect();
+            n.sort_unstable();
+            assert_eq!(n.len(), 3, "{name}");
+            assert!(
+                n[1].abs_diff(2 * n[0]) <= 1 && n[2].abs_diff(2 * n[1]) <= 1,
+                "{name} {n:?}"
+            );
         }
     }
 

@@ -14,6 +14,7 @@
 pub mod assembly;
 pub mod banded;
 pub mod catenary;
+pub mod eigen;
 pub mod ends;
 pub mod environment;
 pub mod integrate;

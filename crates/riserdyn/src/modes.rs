@@ -1,22 +1,23 @@
 //! Natural frequencies and mode shapes of the riser about a static equilibrium: the
 //! undamped generalised eigenproblem K φ = ω² M φ on the free nodes' degrees of freedom.
 //!
-//! K is the analytic tangent stiffness ([`crate::stiffness`]) at the static state. Its
-//! only non-symmetric part comes from the change of the effective tension with the
-//! elevation through the pressures (zero for ν = 0.5, below 1e-4 of K's largest entry for
-//! the paper's riser with ν = 0); we solve with the symmetric part (K + Kᵀ)/2 and report
-//! the relative size of the skew part. M is the nodal mass matrix of the model: pipe,
-//! contents at their mean density when they move with the pipe, and the normal added
-//! mass. M is block diagonal with positive definite 2×2 blocks, so with M = L Lᵀ
-//! (block Cholesky) the problem becomes the standard symmetric L⁻¹ K L⁻ᵀ y = ω² y,
-//! solved by faer's self-adjoint eigensolver; φ = L⁻ᵀ y.
-
-use faer::{Mat, Side};
+//! K is the analytic tangent stiffness ([`crate::stiffness`]) at the static state, a band
+//! matrix (a node couples to the nodes up to two away). Its only non-symmetric part comes
+//! from the change of the effective tension with the elevation through the pressures
+//! (zero for ν = 0.5, below 1e-4 of K's largest entry for the paper's riser with ν = 0);
+//! we solve with the symmetric part (K + Kᵀ)/2 and report the relative size of the skew
+//! part. M is the nodal mass matrix of the model: pipe, contents at their mean density
+//! when they move with the pipe, and the normal added mass. M is block diagonal with
+//! positive definite 2×2 blocks, so with M = L Lᵀ (block Cholesky) the problem becomes
+//! the standard symmetric L⁻¹ K L⁻ᵀ y = ω² y, whose matrix keeps K's band; its lowest
+//! eigenpairs come from Sturm bisection and inverse iteration ([`crate::eigen`]) in
+//! O(N) per mode; φ = L⁻ᵀ y.
 
 use crate::assembly::{RiserSystem, Workspace};
+use crate::eigen::{EigenError, SymmetricBand};
 use crate::model::Case;
 use crate::statics::static_case;
-use crate::stiffness::{free_dofs, tangent_stiffness};
+use crate::stiffness::{free_tangent_stiffness, FREE_NODE_BANDWIDTH};
 use crate::vec2::Vec2;
 
 /// Natural modes, lowest first.
@@ -36,9 +37,9 @@ pub struct Modes {
 /// Why the modal analysis failed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ModesError {
-    /// The eigensolver did not converge.
-    #[error("the eigensolver did not converge")]
-    Eigen,
+    /// The eigensolver failed.
+    #[error("the eigensolver failed: {0}")]
+    Eigen(#[from] EigenError),
     /// A negative eigenvalue: the state is not a stable equilibrium.
     #[error("mode {index} has ω² = {omega2:.3e} rad²/s² < 0: the configuration is not a stable equilibrium")]
     Unstable {
@@ -52,13 +53,22 @@ pub enum ModesError {
 /// The lowest `count` natural modes of `case` about the static configuration `pos`
 /// (node positions, m).
 pub fn natural_modes(case: &Case, pos: &[Vec2], count: usize) -> Result<Modes, ModesError> {
+    modes_up_to(case, pos, count, f64::INFINITY)
+}
+
+/// The natural modes of `case` about `pos` below `frequency` (Hz), at most `count`.
+pub fn modes_up_to(
+    case: &Case,
+    pos: &[Vec2],
+    count: usize,
+    frequency: f64,
+) -> Result<Modes, ModesError> {
     let case = static_case(case);
     let system = RiserSystem::new(&case, pos);
     let n = system.elements();
-    let full = tangent_stiffness(&system, pos, 0.0);
-    let dofs = free_dofs(n);
-    let k = full.restrict(&dofs);
-    let m = dofs.len();
+    let k = free_tangent_stiffness(&system, pos, 0.0);
+    let m = k.order();
+    let b = FREE_NODE_BANDWIDTH;
     let mut ws = Workspace::new(n);
     system.evaluate(0.0, pos, &vec![Vec2::ZERO; n + 1], &mut ws);
     // Block Cholesky of each free node's mass: [[a, b], [b, c]] = L Lᵀ, L lower.
@@ -70,59 +80,50 @@ pub fn natural_modes(case: &Case, pos: &[Vec2], count: usize) -> Result<Modes, M
             [l11, l21, (s.yy - l21 * l21).sqrt()]
         })
         .collect();
-    // x = L⁻ᵀ y for one node's pair: solve [[l11, l21], [0, l22]] x = y.
-    let back = |l: &[f64; 3], y0: f64, y1: f64| {
+    // z = L⁻¹ [u0, u1] for node p's pair (forward substitution with L).
+    let forward = |p: usize, u0: f64, u1: f64| {
+        let l = &chol[p];
+        let z0 = u0 / l[0];
+        (z0, (u1 - l[1] * z0) / l[2])
+    };
+    // x = L⁻ᵀ y for node p's pair: solve [[l11, l21], [0, l22]] x = y.
+    let back = |p: usize, y0: f64, y1: f64| {
+        let l = &chol[p];
         let x1 = y1 / l[2];
         ((y0 - l[1] * x1) / l[0], x1)
     };
-    // A = L⁻¹ K_sym L⁻ᵀ: columns of K L⁻ᵀ first, then rows by L⁻¹.
+    // A = L⁻¹ K_sym L⁻ᵀ, block by block: A_pq = L_p⁻¹ K_pq L_q⁻ᵀ for nodes p, q at
+    // most two apart.
     let ks = |i: usize, j: usize| 0.5 * (k.get(i, j) + k.get(j, i));
-    let mut kl = Mat::<f64>::zeros(m, m);
-    for i in 0..m {
-        for p in 0..m / 2 {
-            // Row i of K times L⁻ᵀ restricted to node p's two columns.
-            let (a0, a1) = (ks(i, 2 * p), ks(i, 2 * p + 1));
-            let l = &chol[p];
-            // (K L⁻ᵀ)_{i, 2p..} = [a0, a1] L⁻ᵀ: solve Lᵀ-transposed, i.e. z L = [a0, a1] ...
-            // [a0 a1] L⁻ᵀ = (L⁻¹ [a0 a1]ᵀ)ᵀ: forward substitution with L.
-            let z0 = a0 / l[0];
-            let z1 = (a1 - l[1] * z0) / l[2];
-            kl[(i, 2 * p)] = z0;
-            kl[(i, 2 * p + 1)] = z1;
+    let mut a = SymmetricBand::zeros(m, b);
+    for p in 0..m / 2 {
+        for q in p.saturating_sub(2)..=p {
+            // K_pq L_q⁻ᵀ = (L_q⁻¹ K_pqᵀ)ᵀ, row by row of K_pq.
+            let rows = [0, 1].map(|r| forward(q, ks(2 * p + r, 2 * q), ks(2 * p + r, 2 * q + 1)));
+            // Then L_p⁻¹ on each column.
+            for c in 0..2 {
+                let (top, bottom) =
+                    forward(p, [rows[0].0, rows[0].1][c], [rows[1].0, rows[1].1][c]);
+                if 2 * q + c <= 2 * p {
+                    a.set(2 * p, 2 * q + c, top);
+                }
+                a.set(2 * p + 1, 2 * q + c, bottom);
+            }
         }
     }
-    let mut a = Mat::<f64>::zeros(m, m);
-    for j in 0..m {
-        for p in 0..m / 2 {
-            let l = &chol[p];
-            let z0 = kl[(2 * p, j)] / l[0];
-            let z1 = (kl[(2 * p + 1, j)] - l[1] * z0) / l[2];
-            a[(2 * p, j)] = z0;
-            a[(2 * p + 1, j)] = z1;
-        }
-    }
-    // On a thread of its own: after faer's eigensolver had run on a thread, the time
-    // loop on that thread ran four times slower (measured in `riserdyn study paper`,
-    // 37 s against 11 s of CPU; results unchanged). We suspect per-thread CPU state
-    // left by its runtime-dispatched SIMD kernels (dirty upper vector registers); a
-    // scoped thread keeps it away from the caller's.
-    let eigen = std::thread::scope(|s| s.spawn(|| a.self_adjoint_eigen(Side::Lower)).join())
-        .map_err(|_| ModesError::Eigen)?
-        .map_err(|_| ModesError::Eigen)?;
-    let (values, vectors) = (eigen.S(), eigen.U());
-    let count = count.min(m);
-    let mut modal_masses = Vec::with_capacity(count);
-    let mut frequencies = Vec::with_capacity(count);
-    let mut shapes = Vec::with_capacity(count);
-    for index in 0..count {
-        let omega2 = values[index];
+    let limit = (2.0 * std::f64::consts::PI * frequency).powi(2);
+    let pairs = a.eigenpairs(count.min(m), limit)?;
+    let mut modal_masses = Vec::with_capacity(pairs.len());
+    let mut frequencies = Vec::with_capacity(pairs.len());
+    let mut shapes = Vec::with_capacity(pairs.len());
+    for (index, (omega2, y)) in pairs.into_iter().enumerate() {
         if omega2 < 0.0 {
             return Err(ModesError::Unstable { index, omega2 });
         }
         frequencies.push(omega2.sqrt() / (2.0 * std::f64::consts::PI));
         let mut shape = vec![Vec2::ZERO; n + 1];
-        for (p, l) in chol.iter().enumerate() {
-            let (x0, x1) = back(l, vectors[(2 * p, index)], vectors[(2 * p + 1, index)]);
+        for p in 0..chol.len() {
+            let (x0, x1) = back(p, y[2 * p], y[2 * p + 1]);
             shape[p + 1] = Vec2::new(x0, x1);
         }
         let largest = shape.iter().map(|v| v.norm()).fold(0.0, f64::max);
@@ -141,11 +142,18 @@ pub fn natural_modes(case: &Case, pos: &[Vec2], count: usize) -> Result<Modes, M
         modal_masses.push((1..n).map(|i| shape[i].dot(ws.mass[i].mul(shape[i]))).sum());
         shapes.push(shape);
     }
+    let (mut skew, mut largest) = (0.0_f64, 0.0_f64);
+    for i in 0..m {
+        for j in i.saturating_sub(b)..=(i + b).min(m - 1) {
+            skew = skew.max(0.5 * (k.get(i, j) - k.get(j, i)).abs());
+            largest = largest.max(k.get(i, j).abs());
+        }
+    }
     Ok(Modes {
         frequencies,
         shapes,
         modal_masses,
-        asymmetry: full.restrict(&dofs).asymmetry(),
+        asymmetry: if largest > 0.0 { skew / largest } else { 0.0 },
     })
 }
 
