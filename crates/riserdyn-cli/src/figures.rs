@@ -375,10 +375,11 @@ struct Member<'a> {
     color: usize,
 }
 
-/// The free-hanging cases and the cases on the seabed, in study order.
+/// The free-hanging cases and the cases on the seabed, in study order (sweeps' cases
+/// left out).
 fn groups<'a>(outcome: &'a StudyOutcome, numbers: &'a [CaseNumbers]) -> [Vec<Member<'a>>; 2] {
     let mut g: [Vec<Member<'a>>; 2] = [Vec::new(), Vec::new()];
-    for (case, numbers) in outcome.cases.iter().zip(numbers) {
+    for (case, numbers) in crate::report::primary(outcome, numbers) {
         let k = usize::from(case.case.seabed.is_some());
         let color = g[k].len();
         g[k].push(Member {

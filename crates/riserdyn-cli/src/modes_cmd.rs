@@ -64,12 +64,7 @@ pub fn analyse(sim: &Simulation, count: usize) -> Result<ModalAnalysis, String> 
         .into_iter()
         .find(|(what, _)| what == "slug")
         .map(|(_, f)| f);
-    let modes = Modes {
-        frequencies: all.frequencies[..count.min(all.frequencies.len())].to_vec(),
-        shapes: all.shapes[..count.min(all.shapes.len())].to_vec(),
-        modal_masses: all.modal_masses[..count.min(all.modal_masses.len())].to_vec(),
-        asymmetry: all.asymmetry,
-    };
+    let modes = all.lowest(count);
     Ok(ModalAnalysis {
         statics,
         modes,

@@ -1272,9 +1272,23 @@ fn finding_speed(outcome: &StudyOutcome) -> Finding {
     }
 }
 
+/// The cases of the study's own `[[case]]`s (not of its sweeps), with their numbers:
+/// what the paper's findings and figures are about.
+pub fn primary<'a>(
+    outcome: &'a StudyOutcome,
+    numbers: &'a [CaseNumbers],
+) -> Vec<(&'a CaseOutcome, &'a CaseNumbers)> {
+    outcome
+        .cases
+        .iter()
+        .zip(numbers)
+        .filter(|(c, _)| c.sweep.is_none())
+        .collect()
+}
+
 fn findings(outcome: &StudyOutcome, numbers: &[CaseNumbers]) -> Vec<Finding> {
     let look = Lookup { outcome, numbers };
-    let all: Vec<_> = outcome.cases.iter().zip(numbers).collect();
+    let all = primary(outcome, numbers);
     vec![
         finding_lines(&all, &look),
         finding_means(&look),
@@ -1320,9 +1334,23 @@ pub fn observed_order(f: [f64; 3], r: f64) -> Option<f64> {
     (d1 * d2 > 0.0 && d2.abs() < d1.abs()).then(|| (d1 / d2).ln() / r.ln())
 }
 
+/// The amplitude (kN) of the slug line (slug model 1) in one of a case's collected
+/// histories from the start-up on.
+fn slug_line(c: &CaseOutcome, start_up: f64, history: &[f64]) -> Option<f64> {
+    let f = c.forcing.iter().find(|(what, _)| what == "slug")?.1;
+    let col = &c.collected;
+    let from = col.time.iter().position(|&t| t >= start_up)?;
+    let n = history.len().min(col.time.len());
+    (n > from + 1).then(|| {
+        riserdyn::post::spectrum::line_amplitude(&col.time[from..n], &history[from..n], f)
+            / N_PER_KN
+    })
+}
+
 /// Mesh convergence tables: for each case run on several meshes, the slug line of the
-/// top tension and the largest tension and moment ranges along the riser (with where
-/// they are), the change between the two finest meshes and the observed order.
+/// top tension (effective, wall, and the hang-off load) and the largest tension and
+/// moment ranges along the riser (with where they are), the change between the two
+/// finest meshes and the observed order.
 fn convergence_section(outcome: &StudyOutcome, numbers: &[CaseNumbers]) -> Vec<Block> {
     let groups = mesh_groups(outcome, numbers);
     if groups.is_empty() {
@@ -1332,43 +1360,56 @@ fn convergence_section(outcome: &StudyOutcome, numbers: &[CaseNumbers]) -> Vec<B
         Block::Heading(2, "Mesh convergence".into()),
         Block::Para(
             "Each case below ran on meshes of equal elements refined by a factor of about 2; \
-             the other settings are the same. Per quantity: its value on each mesh, the change \
-             between the two finest meshes in % of the finest value, and the observed order \
-             of convergence log(|f₁ − f₂| / |f₂ − f₃|) / log 2 where the differences shrink \
-             monotonically (— where they do not). The slug line is the amplitude of the top \
-             effective tension's spectrum at the slug frequency (constant-wavelength slugs)."
+             the other settings are the same. The slug lines are the amplitudes at the slug \
+             frequency (constant-wavelength slugs; Hann-windowed, from the start-up on) of the \
+             top element's effective and wall tension and of the hang-off load (the top pin's \
+             force on the riser). The effective tension of the top element is taken at its \
+             midpoint, where the internal pressure carries the density wave of the half \
+             element above it: that share of its slug line shrinks with the element, so it \
+             converges to the continuum's only as the element length; the wall tension and \
+             the hang-off load have no such term. Below the tables: the change between the \
+             two finest meshes in % of the finest value, and the observed order of \
+             convergence log(|f₁ − f₂| / |f₂ − f₃|) / log 2 where the differences shrink \
+             monotonically (— where they do not)."
                 .into(),
         ),
     ];
-    type Quantity = (&'static str, fn(&CaseNumbers) -> Option<f64>, i32);
-    let quantities: [Quantity; 3] = [
-        (
-            "slug line of the top tension (kN)",
-            |n| line_amplitude(n, "slug"),
-            -3,
-        ),
-        (
-            "largest tension range (kN)",
-            |n| n.tension_range.map(|v| v.0),
-            -3,
-        ),
-        (
-            "largest moment range (kN m)",
-            |n| n.moment_range.map(|v| v.0),
-            MOMENT,
-        ),
+    type Quantity = (
+        &'static str,
+        fn(&CaseOutcome, &CaseNumbers, f64) -> Option<f64>,
+    );
+    let quantities: [Quantity; 5] = [
+        ("slug line, top effective tension (kN)", |_, n, _| {
+            line_amplitude(n, "slug")
+        }),
+        ("slug line, top wall tension (kN)", |c, _, s| {
+            slug_line(c, s, &c.collected.top_tension_wall)
+        }),
+        ("slug line, hang-off load (kN)", |c, _, s| {
+            slug_line(c, s, &c.collected.top_reaction)
+        }),
+        ("largest tension range (kN)", |_, n, _| {
+            n.tension_range.map(|v| v.0)
+        }),
+        ("largest moment range (kN m)", |_, n, _| {
+            n.moment_range.map(|v| v.0)
+        }),
     ];
+    let start_up = outcome.start_up;
     let mut summary_rows = Vec::new();
     for (name, group) in &groups {
         let rows = group
             .iter()
             .map(|(c, n)| {
                 let elements = c.case.riser.element_count();
+                let line = |i: usize| opt((quantities[i].1)(c, n, start_up), -3);
                 vec![
                     c.name.clone(),
                     elements.to_string(),
                     f(c.case.riser.length / elements as f64, -3),
-                    opt(line_amplitude(n, "slug"), -3),
+                    line(0),
+                    line(1),
+                    line(2),
                     at(n.tension_range, -3),
                     at(n.moment_range, MOMENT),
                     f(c.wall_time, 2),
@@ -1381,7 +1422,9 @@ fn convergence_section(outcome: &StudyOutcome, numbers: &[CaseNumbers]) -> Vec<B
                 "case",
                 "elements",
                 "element (m)",
-                "slug line (kN)",
+                "slug line, top effective (kN)",
+                "slug line, top wall (kN)",
+                "slug line, hang-off (kN)",
                 "largest tension range (kN) at (m)",
                 "largest moment range (kN m) at (m)",
                 "run (s)",
@@ -1389,8 +1432,8 @@ fn convergence_section(outcome: &StudyOutcome, numbers: &[CaseNumbers]) -> Vec<B
             rows,
         ));
         let mut row = vec![name.to_string()];
-        for (_, get, _) in &quantities {
-            let values: Vec<Option<f64>> = group.iter().map(|(_, n)| get(n)).collect();
+        for (_, get) in &quantities {
+            let values: Vec<Option<f64>> = group.iter().map(|(c, n)| get(c, n, start_up)).collect();
             let k = values.len();
             let change = match (values[k - 2], values[k - 1]) {
                 (Some(a), Some(b)) if b != 0.0 => format!("{:+.1} %", 100.0 * (b - a) / b),
@@ -2053,6 +2096,7 @@ set = ["contents.slug_wavelength=2.44", "seabed.depth=555"]
                 CaseOutcome {
                     name: c.name.clone(),
                     description: c.description.clone(),
+                    sweep: c.sweep.clone(),
                     forcing: forcing_frequencies(&case),
                     case,
                     collected: col,

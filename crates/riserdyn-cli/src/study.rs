@@ -25,6 +25,8 @@ pub struct CaseOutcome {
     pub name: String,
     /// Description from the study file.
     pub description: String,
+    /// The sweep of the study file it comes from, if any.
+    pub sweep: Option<String>,
     /// The case as run.
     pub case: Case,
     /// The forcing frequencies to look for in its spectra: (what, Hz).
@@ -108,10 +110,10 @@ impl Recorder for Progress<'_> {
 fn run_case(
     c: &StudyCase,
     dir: &Path,
-    start_up: f64,
-    snapshots: &[f64],
+    study: &Study,
     bar: &ProgressBar,
 ) -> Result<CaseOutcome, String> {
+    let (start_up, snapshots) = (study.start_up, &study.snapshots);
     let case = &c.loaded.case;
     let sim = Simulation::new(case).map_err(|e| format!("case {}: {e}", c.name))?;
     let layout = ResultsLayout {
@@ -149,6 +151,7 @@ fn run_case(
     Ok(CaseOutcome {
         name: c.name.clone(),
         description: c.description.clone(),
+        sweep: c.sweep.clone(),
         forcing: forcing_frequencies(case),
         case: case.clone(),
         collected,
@@ -158,7 +161,11 @@ fn run_case(
         wall_time,
         arc_length_node: sim.arc_lengths(),
         laid_length: sim.catenary().laid_length(),
-        modal: crate::modes_cmd::analyse(&sim, 20),
+        modal: if study.modes > 0 {
+            crate::modes_cmd::analyse(&sim, study.modes)
+        } else {
+            Err("not asked for (modes = 0 in the study file)".into())
+        },
     })
 }
 
@@ -202,7 +209,7 @@ pub fn run_study(
             .map(|c| {
                 let r = running.fetch_add(1, Ordering::SeqCst) + 1;
                 bar.set_message(message(done.load(Ordering::SeqCst), r));
-                let outcome = run_case(c, out, study.start_up, &study.snapshots, &bar);
+                let outcome = run_case(c, out, study, &bar);
                 let r = running.fetch_sub(1, Ordering::SeqCst) - 1;
                 let d = done.fetch_add(1, Ordering::SeqCst) + 1;
                 bar.set_message(message(d, r));

@@ -7,6 +7,7 @@
 //! set = ["riser.poisson_ratio=0"]   # overrides for every case, before its own
 //! start_up = 100.0            # s: statistics and spectra use t >= start_up
 //! snapshots = [0.0, 400.0]    # s: configurations reported
+//! modes = 20                  # natural modes per case (0: no modal analysis)
 //!
 //! [[case]]
 //! name = "T1"
@@ -73,6 +74,8 @@ struct RawStudy {
     start_up: f64,
     #[serde(default)]
     snapshots: Vec<f64>,
+    #[serde(default = "default_modes")]
+    modes: usize,
     #[serde(rename = "case", default)]
     cases: Vec<RawCase>,
     #[serde(rename = "sweep", default)]
@@ -147,6 +150,10 @@ struct RawCase {
 
 fn default_base() -> String {
     "default".into()
+}
+
+fn default_modes() -> usize {
+    20
 }
 
 /// Whether `name` can name a case (and its results directory).
@@ -312,6 +319,8 @@ pub struct StudyCase {
     pub description: String,
     /// The overrides that make it, study-wide ones first.
     pub overrides: Vec<String>,
+    /// The sweep it comes from, if any (an explicit `[[case]]` has none).
+    pub sweep: Option<String>,
     /// The case.
     pub loaded: LoadedCase,
 }
@@ -327,6 +336,8 @@ pub struct Study {
     pub start_up: f64,
     /// Times of the configurations to report, s.
     pub snapshots: Vec<f64>,
+    /// Natural modes computed for each case (0: no modal analysis).
+    pub modes: usize,
     /// The cases, in file order.
     pub cases: Vec<StudyCase>,
     /// The study file's text.
@@ -395,11 +406,11 @@ pub fn load_study_str(
             "no [[case]] and no [[sweep]]: a study needs at least one case".into(),
         ));
     }
-    // (name, description, the case's own overrides), explicit cases first.
-    let mut entries: Vec<(String, String, Vec<String>)> = raw
+    // (name, description, the case's own overrides, its sweep), explicit cases first.
+    let mut entries: Vec<(String, String, Vec<String>, Option<String>)> = raw
         .cases
         .into_iter()
-        .map(|c| (c.name, c.description, c.set))
+        .map(|c| (c.name, c.description, c.set, None))
         .collect();
     for sweep in &raw.sweeps {
         let sw = sweep.get_ref();
@@ -411,11 +422,14 @@ pub fn load_study_str(
             ))
         };
         let expanded = expand_sweep(sw, text).map_err(at_sweep)?;
-        entries.extend(
-            expanded
-                .into_iter()
-                .map(|(name, overrides)| (name, sw.description.clone(), overrides)),
-        );
+        entries.extend(expanded.into_iter().map(|(name, overrides)| {
+            (
+                name,
+                sw.description.clone(),
+                overrides,
+                Some(sw.name.clone()),
+            )
+        }));
         if limit == CaseLimit::Capped && entries.len() > MAX_CASES {
             return Err(format(format!(
                 "{} cases or more: expected at most {MAX_CASES} (riserdyn study --force runs more)",
@@ -450,7 +464,7 @@ pub fn load_study_str(
     };
     let mut names = std::collections::HashSet::new();
     let mut cases = Vec::with_capacity(entries.len());
-    for (name, description, own) in entries {
+    for (name, description, own, sweep) in entries {
         if !valid_case_name(&name) {
             return Err(format(format!(
                 "case name {name:?}: expected letters, digits, '-', '_' or '.' (it names a directory), not \"study\""
@@ -473,6 +487,7 @@ pub fn load_study_str(
             name,
             description,
             overrides,
+            sweep,
             loaded,
         });
     }
@@ -481,6 +496,7 @@ pub fn load_study_str(
         name: raw.name,
         start_up: raw.start_up,
         snapshots: raw.snapshots,
+        modes: raw.modes,
         cases,
         text: text.to_string(),
     })
@@ -669,6 +685,8 @@ mod tests {
         );
         let c = &s.cases[7];
         assert_eq!(c.description, "d");
+        assert_eq!(c.sweep.as_deref(), Some("m"));
+        assert_eq!(s.cases[0].sweep, None);
         // The sweep's value wins over its own `set`, which follows the study's.
         assert_eq!(c.loaded.case.riser.element_count(), 30);
         assert_eq!(c.loaded.case.simulation.duration, 10.0);

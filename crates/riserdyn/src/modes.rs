@@ -30,8 +30,25 @@ pub struct Modes {
     pub shapes: Vec<Vec<Vec2>>,
     /// Modal mass φᵀ M φ of each shape as scaled, kg.
     pub modal_masses: Vec<f64>,
+    /// Share of each mode's kinetic energy in motion along the riser (0: transverse,
+    /// 1: axial); see [`axial_share`].
+    pub axial_shares: Vec<f64>,
     /// Largest |K − Kᵀ|/2 relative to the largest |K| (the part left out).
     pub asymmetry: f64,
+}
+
+impl Modes {
+    /// The lowest `count` of these modes.
+    pub fn lowest(&self, count: usize) -> Modes {
+        let k = count.min(self.frequencies.len());
+        Modes {
+            frequencies: self.frequencies[..k].to_vec(),
+            shapes: self.shapes[..k].to_vec(),
+            modal_masses: self.modal_masses[..k].to_vec(),
+            axial_shares: self.axial_shares[..k].to_vec(),
+            asymmetry: self.asymmetry,
+        }
+    }
 }
 
 /// Why the modal analysis failed.
@@ -116,6 +133,7 @@ pub fn modes_up_to(
     let mut modal_masses = Vec::with_capacity(pairs.len());
     let mut frequencies = Vec::with_capacity(pairs.len());
     let mut shapes = Vec::with_capacity(pairs.len());
+    let mut axial_shares = Vec::with_capacity(pairs.len());
     for (index, (omega2, y)) in pairs.into_iter().enumerate() {
         if omega2 < 0.0 {
             return Err(ModesError::Unstable { index, omega2 });
@@ -140,6 +158,7 @@ pub fn modes_up_to(
         };
         shape.iter_mut().for_each(|v| *v = *v * (sign / largest));
         modal_masses.push((1..n).map(|i| shape[i].dot(ws.mass[i].mul(shape[i]))).sum());
+        axial_shares.push(axial_share(&shape, pos, &ws.mass));
         shapes.push(shape);
     }
     let (mut skew, mut largest) = (0.0_f64, 0.0_f64);
@@ -153,8 +172,31 @@ pub fn modes_up_to(
         frequencies,
         shapes,
         modal_masses,
+        axial_shares,
         asymmetry: if largest > 0.0 { skew / largest } else { 0.0 },
     })
+}
+
+/// The share of a mode's kinetic energy in motion along the riser: each free node's
+/// displacement φ_i split into its part along the node's tangent t_i (the mean of its two
+/// elements' directions in `pos`) and the rest, Σ (φ_i·t_i)² t_iᵀM_i t_i over
+/// Σ φ_iᵀ M_i φ_i with the nodal mass matrices M_i (kg). The mass of the model is
+/// diagonal in (t, n) (pipe and contents alike in every direction, added mass normal
+/// only), so the two parts add up to the mode's kinetic energy.
+pub fn axial_share(shape: &[Vec2], pos: &[Vec2], mass: &[crate::assembly::Sym2]) -> f64 {
+    let n = pos.len() - 1;
+    let (mut along, mut total) = (0.0, 0.0);
+    for i in 1..n {
+        let t = (pos[i + 1] - pos[i - 1]) * (1.0 / (pos[i + 1] - pos[i - 1]).norm());
+        let a = shape[i].dot(t);
+        along += a * a * t.dot(mass[i].mul(t));
+        total += shape[i].dot(mass[i].mul(shape[i]));
+    }
+    if total > 0.0 {
+        along / total
+    } else {
+        0.0
+    }
 }
 
 /// How strongly a periodic load drives one mode.

@@ -40,7 +40,39 @@ fn taut_string_frequencies() {
         // Transverse: the shape moves in y.
         let s = &modes.shapes[k];
         assert!(s.iter().map(|v| v.x.abs()).fold(0.0, f64::max) < 1e-6);
+        assert!(modes.axial_shares[k] < 1e-9, "{}", modes.axial_shares[k]);
     }
+}
+
+#[test]
+fn axial_modes_of_a_taut_bar_are_found_and_named_axial() {
+    // f_1 = 1 / (2 L) sqrt(EA / m') for the bar along the line (the added mass is normal
+    // only), on a chain of N lumped masses (N / (π L)) sqrt(EA / m') sin(π / (2 N)).
+    let (case, pos) = straight(80, 99.9, 0.0);
+    let m = case.riser.mass_per_length;
+    let modes = riserdyn::modes::modes_up_to(&case, &pos, usize::MAX, 60.0).unwrap();
+    let first = modes
+        .axial_shares
+        .iter()
+        .position(|&s| s > 0.99)
+        .expect("an axial mode");
+    let n = 80.0;
+    let exact = n / (std::f64::consts::PI * 99.9)
+        * (1e7 / m).sqrt()
+        * (std::f64::consts::PI / (2.0 * n)).sin();
+    let f = modes.frequencies[first];
+    assert!((f / exact - 1.0).abs() < 2e-3, "{f} vs {exact}");
+    // Below 60 Hz: all 79 string modes of the chain, and axial modes; on a straight
+    // line each is purely one or the other.
+    assert!(modes.frequencies.iter().all(|&f| f < 60.0));
+    let transverse = modes.axial_shares.iter().filter(|&&s| s < 1e-6).count();
+    let axial = modes
+        .axial_shares
+        .iter()
+        .filter(|&&s| s > 1.0 - 1e-6)
+        .count();
+    assert_eq!(transverse, 79);
+    assert_eq!(transverse + axial, modes.frequencies.len());
 }
 
 #[test]

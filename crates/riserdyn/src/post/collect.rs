@@ -17,6 +17,10 @@ pub struct Collector {
     pub top_tension: Vec<f64>,
     /// Bottom element effective tension, N.
     pub bottom_tension: Vec<f64>,
+    /// Top element wall tension, N.
+    pub top_tension_wall: Vec<f64>,
+    /// Magnitude of the top pin's force on the riser (the hang-off load), N.
+    pub top_reaction: Vec<f64>,
     /// Effective tension per element after the start-up, N.
     pub tension: FieldStatistics,
     /// Bending moment per node after the start-up, N m.
@@ -36,6 +40,8 @@ impl Collector {
             time: Vec::new(),
             top_tension: Vec::new(),
             bottom_tension: Vec::new(),
+            top_tension_wall: Vec::new(),
+            top_reaction: Vec::new(),
             tension: FieldStatistics::new(elements),
             moment: FieldStatistics::new(elements + 1),
             snapshot_times,
@@ -49,6 +55,8 @@ impl Recorder for Collector {
         self.time.push(s.time);
         self.top_tension.push(s.top_tension_effective());
         self.bottom_tension.push(s.bottom_tension_effective());
+        self.top_tension_wall.push(s.top_tension_wall());
+        self.top_reaction.push(s.top_reaction.norm());
         if s.time >= self.start_up {
             self.tension.add(s.tension_effective);
             self.moment.add(s.bending_moment);

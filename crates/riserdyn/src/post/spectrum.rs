@@ -12,6 +12,28 @@ pub struct Spectrum {
     pub value: Vec<f64>,
 }
 
+/// Amplitude of the sinusoid at frequency `f` (Hz) in `x` sampled at times `t` (s):
+/// 2 |Σ w_k (x_k − x̄) e^{−2πi f t_k}| / Σ w_k with the Hann window w (Harris, *Proc.
+/// IEEE* 66, 1978): exact for a sinusoid at `f`, whatever the record's length, and
+/// leaking little from lines more than two bins (2 / T) away. Zero for fewer than two
+/// samples.
+pub fn line_amplitude(t: &[f64], x: &[f64], f: f64) -> f64 {
+    let n = x.len().min(t.len());
+    if n < 2 {
+        return 0.0;
+    }
+    let mean = x[..n].iter().sum::<f64>() / n as f64;
+    let (mut re, mut im, mut sum) = (0.0, 0.0, 0.0);
+    for k in 0..n {
+        let w = 0.5 - 0.5 * (2.0 * std::f64::consts::PI * k as f64 / (n - 1) as f64).cos();
+        let (s, c) = (2.0 * std::f64::consts::PI * f * t[k]).sin_cos();
+        re += w * (x[k] - mean) * c;
+        im -= w * (x[k] - mean) * s;
+        sum += w;
+    }
+    2.0 * re.hypot(im) / sum
+}
+
 /// One-sided amplitude spectrum of `x` sampled every `dt` s, mean removed: a sinusoid of
 /// amplitude A at a frequency on the grid k / (N dt) gives the value A (same unit as x).
 /// Values are 2 |X_k| / N (|X_0| / N and |X_{N/2}| / N at the ends), X the DFT.
@@ -142,6 +164,25 @@ pub fn value_near(s: &Spectrum, f: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn line_amplitude_of_a_sinusoid_off_the_grid_beside_another() {
+        // 2.3 sin(2π 0.7731 t + 0.4) and 5 sin(2π 0.1 t), 300 s at 0.1 s.
+        let t: Vec<f64> = (0..3000).map(|k| k as f64 * 0.1).collect();
+        let x: Vec<f64> = t
+            .iter()
+            .map(|t| {
+                let w = 2.0 * std::f64::consts::PI;
+                2.3 * (w * 0.7731 * t + 0.4).sin() + 5.0 * (w * 0.1 * t).sin() + 7.0
+            })
+            .collect();
+        let a = line_amplitude(&t, &x, 0.7731);
+        assert!((a / 2.3 - 1.0).abs() < 2e-3, "{a}");
+        let b = line_amplitude(&t, &x, 0.1);
+        assert!((b / 5.0 - 1.0).abs() < 2e-3, "{b}");
+        // Far from both lines: next to nothing.
+        assert!(line_amplitude(&t, &x, 0.45) < 1e-3 * 2.3);
+    }
 
     fn sines(n: usize, dt: f64) -> Vec<f64> {
         (0..n)
