@@ -7,6 +7,7 @@ mod figures;
 mod modes_cmd;
 mod progress;
 mod report;
+mod resonance;
 mod study;
 
 use std::path::{Path, PathBuf};

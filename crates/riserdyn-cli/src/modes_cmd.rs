@@ -29,21 +29,26 @@ const ALL_MODES_DOFS: usize = 1000;
 /// See [`ALL_MODES_DOFS`].
 const PARTICIPATION_SPAN: f64 = 2.0;
 
-/// Statics (the simulation's own when it starts from it, else solved from the
-/// catenary), then the lowest `count` modes; the participation ranking uses every mode
+/// The static equilibrium of `sim`: its own when it starts from it, else solved from
+/// the catenary.
+pub fn static_state(sim: &Simulation) -> Result<StaticSolution, String> {
+    match sim.statics() {
+        Some(s) => Ok(s.clone()),
+        None => solve_statics(
+            sim.case(),
+            &sim.catenary().nodes(&sim.arc_lengths()),
+            StaticsOptions::default(),
+        )
+        .map_err(|e| e.to_string()),
+    }
+}
+
+/// Statics ([`static_state`]), then the lowest `count` modes; the participation ranking uses every mode
 /// of a model of up to [`ALL_MODES_DOFS`] degrees of freedom, so that no driven mode is
 /// missed, and of a larger one the modes up to twice the highest forcing frequency.
 pub fn analyse(sim: &Simulation, count: usize) -> Result<ModalAnalysis, String> {
     let case = sim.case();
-    let statics = match sim.statics() {
-        Some(s) => s.clone(),
-        None => solve_statics(
-            case,
-            &sim.catenary().nodes(&sim.arc_lengths()),
-            StaticsOptions::default(),
-        )
-        .map_err(|e| e.to_string())?,
-    };
+    let statics = static_state(sim)?;
     let dofs = 2 * (case.riser.element_count() - 1);
     let span = if dofs <= ALL_MODES_DOFS {
         f64::INFINITY

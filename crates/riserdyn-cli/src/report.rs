@@ -411,7 +411,7 @@ fn case_json(c: &CaseOutcome, n: &CaseNumbers) -> Value {
 
 // ---- A small document model, written as Markdown and as HTML ---------------------------
 
-enum Block {
+pub(crate) enum Block {
     Heading(usize, String),
     Para(String),
     List(Vec<String>),
@@ -421,7 +421,7 @@ enum Block {
     Pre(String),
 }
 
-fn table(head: &[&str], rows: Vec<Vec<String>>) -> Block {
+pub(crate) fn table(head: &[&str], rows: Vec<Vec<String>>) -> Block {
     Block::Table(head.iter().map(|h| h.to_string()).collect(), rows)
 }
 
@@ -1637,6 +1637,9 @@ fn departure_note(
 /// whether a natural frequency near 0.77 Hz explains T3.
 fn modes_section(outcome: &StudyOutcome) -> Vec<Block> {
     use crate::modes_cmd::nearest;
+    if outcome.cases.iter().all(|c| c.modal.is_err()) {
+        return Vec::new();
+    }
     let mut blocks = vec![
         Block::Heading(2, "Natural frequencies and the resonance question".into()),
         Block::Para(
@@ -1645,10 +1648,11 @@ fn modes_section(outcome: &StudyOutcome) -> Vec<Block> {
              they move with the pipe, the contents). For slug flow of constant wavelength, the \
              slug load (the density wave's nodal forces less the mean contents', at rest) is \
              projected on every mode at the slug frequency: the modal force ranks the modes it \
-             drives; the tension response is that force over |ω_n² − ω²| times the mode's \
-             largest element tension change. In-plane modes of this catenary are dense (about \
-             0.02 Hz apart), so some mode is always near any frequency: what matters is whether \
-             a mode the slug load drives is near it."
+             drives. In-plane modes of this catenary are dense (about 0.02 Hz apart), so some \
+             mode is always near any frequency: what matters is whether a mode the slug load \
+             drives is near it, and how much damping holds its response, which only the damped \
+             response itself tells: `riserdyn study resonance` sweeps the slug frequency and \
+             finds the peaks (docs/model.md, \"Study sweeps\")."
                 .into(),
         ),
     ];
@@ -1664,7 +1668,6 @@ fn modes_section(outcome: &StudyOutcome) -> Vec<Block> {
                     String::new(),
                     String::new(),
                     String::new(),
-                    String::new(),
                 ]);
                 continue;
             }
@@ -1677,7 +1680,7 @@ fn modes_section(outcome: &StudyOutcome) -> Vec<Block> {
             .map(|v| f(*v, 4))
             .collect::<Vec<_>>()
             .join(", ");
-        let (near, driven, strongest) = match (&m.participation, m.slug_frequency) {
+        let (near, driven) = match (&m.participation, m.slug_frequency) {
             (Some(p), Some(fs)) => {
                 let near = nearest(p, fs).map_or("—".into(), |(rank, q)| {
                     format!(
@@ -1695,29 +1698,11 @@ fn modes_section(outcome: &StudyOutcome) -> Vec<Block> {
                     .map(|q| format!("{} ({} Hz)", q.mode + 1, f(q.frequency, 3)))
                     .collect::<Vec<_>>()
                     .join(", ");
-                let strongest = p
-                    .iter()
-                    .max_by(|a, b| a.tension_response.total_cmp(&b.tension_response))
-                    .map_or("—".into(), |q| {
-                        format!(
-                            "mode {} at {} Hz: {} N",
-                            q.mode + 1,
-                            f(q.frequency, 4),
-                            f(q.tension_response, 3)
-                        )
-                    });
                 if let (Some((rank, q)), Some(top)) = (nearest(p, fs), p.first()) {
-                    let mut by_response: Vec<_> = p.iter().collect();
-                    by_response.sort_by(|a, b| b.tension_response.total_cmp(&a.tension_response));
-                    let response_rank = by_response
-                        .iter()
-                        .position(|x| x.mode == q.mode)
-                        .unwrap_or(0)
-                        + 1;
                     answers.push(format!(
                         "{} (slug {} Hz): the nearest natural frequency is mode {} at {} Hz, {} Hz away; \
-                         it ranks {} of {} by the slug load's modal force and {} by the undamped \
-                         tension response ({} N); the load's largest modal force is on mode {} at {} Hz.",
+                         it ranks {} of {} by the slug load's modal force; the load's largest modal \
+                         force is on mode {} at {} Hz.",
                         c.name,
                         f(fs, 3),
                         q.mode + 1,
@@ -1725,18 +1710,16 @@ fn modes_section(outcome: &StudyOutcome) -> Vec<Block> {
                         f((q.frequency - fs).abs(), 2),
                         rank + 1,
                         p.len(),
-                        response_rank,
-                        f(q.tension_response, 3),
                         top.mode + 1,
                         f(top.frequency, 3)
                     ));
                 }
-                (near, driven, strongest)
+                (near, driven)
             }
-            _ => ("—".into(), "—".into(), "—".into()),
+            _ => ("—".into(), "—".into()),
         };
         let fs = m.slug_frequency.map_or("—".into(), |v| f(v, 3));
-        rows.push(vec![c.name.clone(), lowest, fs, near, driven, strongest]);
+        rows.push(vec![c.name.clone(), lowest, fs, near, driven]);
     }
     blocks.push(table(
         &[
@@ -1745,7 +1728,6 @@ fn modes_section(outcome: &StudyOutcome) -> Vec<Block> {
             "Slug frequency (Hz)",
             "Nearest natural frequency",
             "Modes driven most (modal force)",
-            "Largest tension response",
         ],
         rows,
     ));
@@ -1758,11 +1740,9 @@ fn modes_section(outcome: &StudyOutcome) -> Vec<Block> {
              discrete load is the wave sampled once per element, an aliased pattern of long \
              wavelength, and its strongest projections are on the element-scale, largely axial \
              modes, which respond quasi-statically. A natural frequency near a slug frequency \
-             does not by itself mean resonance: the mode must also be driven, and the undamped \
-             tension response grows without bound as the gap closes, so a near coincidence \
-             (Δ below 0.005 Hz) of a moderately driven mode is the signature to look for: \
-             damping (drag, structural) then sets the amplitude. Resolving the slugs themselves \
-             needs elements shorter than half the slug wavelength (docs/model.md)."
+             does not by itself mean resonance: the mode must also be driven, and damping (drag, \
+             structural) sets how far it responds. Resolving the slugs themselves needs elements \
+             shorter than half the slug wavelength (docs/model.md; study paper-converged)."
                 .into(),
         ));
     }
@@ -1779,7 +1759,9 @@ pub fn write(dir: &Path, study: &Study, outcome: &StudyOutcome) -> io::Result<()
         .par_iter()
         .map(|c| analyse(c, outcome.start_up))
         .collect();
-    let figs = figures::study_figures(outcome, &numbers);
+    let mut figs = figures::study_figures(outcome, &numbers);
+    let (resonance_blocks, resonance_figures) = crate::resonance::section(outcome, &numbers);
+    figs.extend(resonance_figures);
     figs.par_iter()
         .map(|fig| figures::render(fig, &fig_dir))
         .collect::<io::Result<Vec<()>>>()?;
@@ -1846,18 +1828,21 @@ pub fn write(dir: &Path, study: &Study, outcome: &StudyOutcome) -> io::Result<()
     ];
     blocks.extend(cases_section(study, outcome));
     blocks.extend(results_section(outcome, &numbers));
-    blocks.push(Block::Heading(2, "Findings of the paper".into()));
-    blocks.push(Block::Para(
-        "Each finding of the paper (Pollio & Mossa, results and conclusions), checked against the numbers above."
-            .into(),
-    ));
+    let has_primary = !primary(outcome, &numbers).is_empty();
+    if has_primary {
+        blocks.push(Block::Heading(2, "Findings of the paper".into()));
+        blocks.push(Block::Para(
+            "Each finding of the paper (Pollio & Mossa, results and conclusions), checked against the numbers above."
+                .into(),
+        ));
+    }
     let reference_findings = reference
         .as_ref()
         .and_then(|(path, v)| Some((path, v["findings"].as_array()?.clone())));
     if let (Some(_), Some((path, theirs))) = (departure, &reference_findings) {
         blocks.extend(verdicts_beside(&found, theirs, path));
     }
-    for (i, x) in found.into_iter().enumerate() {
+    for (i, x) in found.into_iter().enumerate().filter(|_| has_primary) {
         blocks.push(Block::Heading(3, format!("{}. {}", i + 1, x.title)));
         blocks.push(Block::Para(format!("**{}**: {}", x.verdict, x.why)));
         if let Some((_, theirs)) = &reference_findings {
@@ -1872,6 +1857,7 @@ pub fn write(dir: &Path, study: &Study, outcome: &StudyOutcome) -> io::Result<()
         blocks.extend(x.details);
     }
     blocks.extend(convergence_section(outcome, &numbers));
+    blocks.extend(resonance_blocks);
     blocks.extend(modes_section(outcome));
     blocks.push(Block::Heading(2, "Figures".into()));
     for fig in &figs {

@@ -28,6 +28,8 @@
 //!   { key = "riser.elements", values = [80, 160, 320] },
 //!   # or a range, stop included: start + i step for i = 0, 1, ... while <= stop
 //!   { key = "contents.slug_wavelength", label = "Ls", start = 4.0, stop = 10.0, step = 0.5 },
+//!   # or values named by tags (one per value) instead of by themselves in the case names
+//!   { key = "waves.period", label = "T", values = [8.0, 10.0], tags = ["short", "long"] },
 //! ]
 //! ```
 //!
@@ -37,8 +39,8 @@
 //!
 //! Every case is loaded and validated before anything runs; an error names the study
 //! file and the case (a sweep's errors also the line). Built-in studies (`paper`,
-//! `paper-corrected`, `paper-converged`) are the files in `cases/studies/`, embedded in
-//! the program.
+//! `paper-corrected`, `paper-converged`, `resonance`) are the files in `cases/studies/`,
+//! embedded in the program.
 
 use std::path::{Path, PathBuf};
 
@@ -48,7 +50,7 @@ use toml::Spanned;
 use crate::case::{default_case_text, load_case_str, LoadedCase};
 
 /// The built-in studies: name and text.
-pub const BUILT_IN: [(&str, &str); 3] = [
+pub const BUILT_IN: [(&str, &str); 4] = [
     ("paper", include_str!("../../../cases/studies/paper.toml")),
     (
         "paper-corrected",
@@ -57,6 +59,10 @@ pub const BUILT_IN: [(&str, &str); 3] = [
     (
         "paper-converged",
         include_str!("../../../cases/studies/paper-converged.toml"),
+    ),
+    (
+        "resonance",
+        include_str!("../../../cases/studies/resonance.toml"),
     ),
 ];
 
@@ -114,6 +120,8 @@ struct RawParameter {
     label: Option<String>,
     #[serde(default)]
     values: Option<Vec<toml::Value>>,
+    #[serde(default)]
+    tags: Option<Vec<String>>,
     #[serde(default)]
     start: Option<toml::Value>,
     #[serde(default)]
@@ -259,12 +267,24 @@ fn expand_sweep(sweep: &RawSweep, text: &str) -> Result<Vec<(String, Vec<String>
                 .unwrap_or_default()
                 .to_string()
         });
-        columns.push((p.get_ref().key.clone(), label, values));
+        let tags = match &p.get_ref().tags {
+            None => values.iter().map(name_part).collect(),
+            Some(tags) if tags.len() == values.len() => tags.clone(),
+            Some(tags) => {
+                return Err(at(format!(
+                    "parameter {}: {} tags for {} values: expected one tag per value",
+                    p.get_ref().key,
+                    tags.len(),
+                    values.len()
+                )))
+            }
+        };
+        columns.push((p.get_ref().key.clone(), label, values, tags));
     }
     let combinations: Vec<Vec<usize>> = match sweep.combine {
         Combine::Zip => {
             let n = columns[0].2.len();
-            if let Some((key, _, v)) = columns.iter().find(|c| c.2.len() != n) {
+            if let Some((key, _, v, _)) = columns.iter().find(|c| c.2.len() != n) {
                 return Err(format!(
                     "combine = \"zip\": parameter {key} has {} values, {} has {n}: expected the same number",
                     v.len(),
@@ -281,7 +301,7 @@ fn expand_sweep(sweep: &RawSweep, text: &str) -> Result<Vec<(String, Vec<String>
                 ));
             }
             let mut all = vec![vec![]];
-            for (_, _, values) in &columns {
+            for (_, _, values, _) in &columns {
                 all = all
                     .into_iter()
                     .flat_map(|prefix: Vec<usize>| {
@@ -301,8 +321,8 @@ fn expand_sweep(sweep: &RawSweep, text: &str) -> Result<Vec<(String, Vec<String>
         .map(|indices| {
             let mut name = sweep.name.clone();
             let mut overrides = sweep.set.clone();
-            for ((key, label, values), i) in columns.iter().zip(indices) {
-                name.push_str(&format!("_{label}-{}", name_part(&values[i])));
+            for ((key, label, values, tags), i) in columns.iter().zip(indices) {
+                name.push_str(&format!("_{label}-{}", tags[i]));
                 overrides.push(format!("{key}={}", values[i]));
             }
             (name, overrides)
@@ -509,7 +529,7 @@ mod tests {
 
     #[test]
     fn built_in_studies_load_with_the_papers_fourteen_cases() {
-        for (name, _) in BUILT_IN {
+        for (name, _) in BUILT_IN.iter().filter(|(n, _)| n.starts_with("paper")) {
             let s = load_study(name, CaseLimit::Capped).unwrap();
             let names: Vec<&str> = s.cases.iter().take(14).map(|c| c.name.as_str()).collect();
             assert_eq!(
@@ -528,7 +548,7 @@ mod tests {
                     c.name
                 );
                 assert_eq!(case.simulation.duration, 400.0);
-                let paper = name != "paper-corrected";
+                let paper = *name != "paper-corrected";
                 assert_eq!(
                     case.riser.poisson_ratio,
                     if paper { 0.0 } else { 0.5 },
@@ -624,6 +644,38 @@ mod tests {
     }
 
     #[test]
+    fn resonance_sweeps_the_slug_frequency_on_a_fixed_flow_and_mesh() {
+        let s = load_study("resonance", CaseLimit::Capped).unwrap();
+        assert_eq!(s.cases.len(), 202);
+        assert_eq!(s.modes, 0);
+        for (k, c) in s.cases.iter().enumerate() {
+            let case = &c.loaded.case;
+            let f = 0.40 + 0.01 * (k % 101) as f64;
+            let Contents::Slug {
+                model: SlugModel::Constant { wavelength },
+                flow,
+                ..
+            } = &case.contents
+            else {
+                panic!("{}: constant-wavelength slugs expected", c.name)
+            };
+            // The frequency in the name, f = U_m / L_s to 1e-6 Hz, on one flow and mesh.
+            assert!(
+                (flow.velocity / wavelength - f).abs() < 1e-6,
+                "{} {wavelength}",
+                c.name
+            );
+            assert!(c.name.ends_with(&format!("_f-{f:.2}")), "{}", c.name);
+            assert_eq!(flow.velocity, 6.0);
+            // Every element at most a quarter of the shortest wavelength, 6 / 1.40 m.
+            let longest = case.riser.element_lengths().into_iter().fold(0.0, f64::max);
+            assert!(longest <= 6.0 / 1.40 / 4.0, "{} {longest}", c.name);
+            assert_eq!(case.seabed.is_some(), k >= 101, "{}", c.name);
+            assert!(case.waves.as_ref().is_none_or(|w| w.height == 0.0));
+        }
+    }
+
+    #[test]
     fn a_bad_case_is_named() {
         let text = "name = \"x\"\n[[case]]\nname = \"A\"\nset = [\"riser.length=-1\"]\n";
         let e = load_study_str(text, "s.toml", None, CaseLimit::Capped)
@@ -711,6 +763,23 @@ mod tests {
                 "z_elements-30_height-2.5",
                 "z_elements-40_height-4"
             ]
+        );
+        let t = sweep_study(
+            "[[sweep]]\nname = \"t\"\nparameters = [\n\
+             { key = \"waves.period\", label = \"T\", values = [8.0, 10.0], tags = [\"short\", \"long\"] },\n]\n",
+        )
+        .unwrap();
+        assert_eq!(t.cases[1].name, "t_T-long");
+        assert_eq!(t.cases[1].loaded.case.waves.as_ref().unwrap().period, 10.0);
+        let e = sweep_study(
+            "[[sweep]]\nname = \"t\"\nparameters = [\n\
+             { key = \"waves.period\", values = [8.0, 10.0], tags = [\"short\"] },\n]\n",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("1 tags for 2 values") && e.contains("line 6"),
+            "{e}"
         );
     }
 
