@@ -27,7 +27,7 @@ use std::sync::Arc;
 use miette::{LabeledSpan, NamedSource, SourceSpan};
 use riserdyn::model::{
     AxialDamping, Case, Contents, Current, Ends, Flow, HarmonicMotion, Integrator, Mesh, Riser,
-    Sea, Seabed, Section, Simulation, SlugModel, Start, WaveTheory, Waves,
+    Sea, Seabed, Section, Simulation, SlugModel, SlugPhase, Start, WaveTheory, Waves,
 };
 use riserdyn::Vec2;
 use serde::{Deserialize, Serialize};
@@ -514,6 +514,10 @@ const KEYS: &[(&str, &str)] = &[
         "contents.inclination_max",
         "an angle in [-pi/2, pi/2] above contents.inclination_min (rad) \
          (slug_model = \"inclination\")",
+    ),
+    (
+        "contents.slug_phase",
+        "\"paper\" or \"integrated\" (slug_model = \"inclination\")",
     ),
     (
         "contents.velocity",
@@ -1086,6 +1090,8 @@ struct RawContents {
     #[serde(skip_serializing_if = "Option::is_none")]
     inclination_max: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    slug_phase: Option<RawSlugPhase>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     velocity: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     inlet_overpressure: Option<f64>,
@@ -1113,6 +1119,31 @@ impl RawContentsModel {
             RawContentsModel::None => "none",
             RawContentsModel::Steady => "steady",
             RawContentsModel::Slug => "slug",
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+enum RawSlugPhase {
+    Paper,
+    Integrated,
+}
+
+impl From<RawSlugPhase> for SlugPhase {
+    fn from(p: RawSlugPhase) -> Self {
+        match p {
+            RawSlugPhase::Paper => SlugPhase::Paper,
+            RawSlugPhase::Integrated => SlugPhase::Integrated,
+        }
+    }
+}
+
+impl From<SlugPhase> for RawSlugPhase {
+    fn from(p: SlugPhase) -> Self {
+        match p {
+            SlugPhase::Paper => RawSlugPhase::Paper,
+            SlugPhase::Integrated => RawSlugPhase::Integrated,
         }
     }
 }
@@ -1212,7 +1243,8 @@ impl ContentsOwner {
             "slug_wavelength_min"
             | "slug_wavelength_max"
             | "inclination_min"
-            | "inclination_max" => Self::SlugModel(RawSlugModel::Inclination),
+            | "inclination_max"
+            | "slug_phase" => Self::SlugModel(RawSlugModel::Inclination),
             "velocity" | "inlet_overpressure" | "roughness" | "in_inertia" | "coriolis" => {
                 Self::Flowing
             }
@@ -1412,12 +1444,14 @@ impl RawContents {
                         wavelength_max,
                         inclination_min,
                         inclination_max,
+                        phase,
                     } => Self {
                         slug_model: Some(RawSlugModel::Inclination),
                         slug_wavelength_min: Some(*wavelength_min),
                         slug_wavelength_max: Some(*wavelength_max),
                         inclination_min: *inclination_min,
                         inclination_max: *inclination_max,
+                        slug_phase: Some((*phase).into()),
                         ..raw
                     },
                 };
@@ -1757,6 +1791,7 @@ impl Conversion {
                             .unwrap_or(defaults::SLUG_WAVELENGTH_MAX),
                         inclination_min: k.inclination_min,
                         inclination_max: k.inclination_max,
+                        phase: k.slug_phase.map_or(SlugPhase::default(), Into::into),
                     },
                 },
                 flow,
@@ -2311,10 +2346,31 @@ output_interval = 0.1
             "slug_model",
             "slug_wavelength_min",
             "slug_wavelength_max",
+            "slug_phase",
             "coriolis",
         ] {
             assert!(keys.contains(&key), "{key} not in {keys:?}");
         }
+        assert_eq!(r["slug_phase"], "paper");
+        let integrated = load(
+            default_case_text(),
+            &[
+                "contents.slug_model=inclination",
+                "contents.slug_phase=integrated",
+            ],
+        )
+        .unwrap();
+        assert!(matches!(
+            integrated.case.contents,
+            Contents::Slug {
+                model: SlugModel::Inclination {
+                    phase: SlugPhase::Integrated,
+                    ..
+                },
+                ..
+            }
+        ));
+        assert_eq!(integrated.resolved["contents"]["slug_phase"], "integrated");
         // The inclination limits come from the initial shape: not in the case.
         for key in [
             "slug_wavelength",
@@ -2568,6 +2624,7 @@ output_interval = 0.1
                     wavelength_max: 10.5,
                     inclination_min: None,
                     inclination_max: None,
+                    phase: SlugPhase::Paper,
                 },
                 flow: PAPER_FLOW,
             }
@@ -2609,6 +2666,7 @@ output_interval = 0.1
                     wavelength_max: 9.0,
                     inclination_min: Some(-0.2),
                     inclination_max: Some(1.2),
+                    phase: SlugPhase::Paper,
                 },
                 flow: Flow {
                     velocity: 4.0,

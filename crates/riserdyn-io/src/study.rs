@@ -627,7 +627,7 @@ mod tests {
             );
         }
         // Three meshes, each half the last, for T2, T3, T5 and their seabed twins.
-        for name in ["T2", "T3", "T5", "TB2", "TB3", "TB5"] {
+        for name in ["T2", "T3", "T5", "TB2", "TB3", "TB5", "T5i", "TB5i"] {
             let mut n: Vec<usize> = s
                 .cases
                 .iter()

@@ -341,7 +341,25 @@ pub enum SlugModel {
         inclination_min: Option<f64>,
         /// θ_max, rad; `None`: the greatest element inclination of the initial shape.
         inclination_max: Option<f64>,
+        /// How the density wave's phase follows the wave number along the riser.
+        phase: SlugPhase,
     },
+}
+
+/// The phase of slug model 2's density wave, whose wave number k varies along the riser.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SlugPhase {
+    /// The paper's: k_j s − k_j U_m t on element j, with its own k_j and the arc length s
+    /// from the lower pin (eq. 26 with eq. 28's L_s per element). The phase jumps by
+    /// (k_j+1 − k_j) s at every element boundary, by radians far up the riser, and a
+    /// finer mesh has more jumps: the load does not converge with the mesh.
+    #[default]
+    Paper,
+    /// Integrated: Φ(s) − ω t with Φ(s) = ∫_0^s k ds' continuous along the riser and one
+    /// slug frequency ω = k_0 U_m, that of the lowest element in the initial shape (slugs
+    /// are neither made nor lost along the pipe, so they pass every section at the same
+    /// rate; where they are longer they travel faster, at ω / k).
+    Integrated,
 }
 
 /// The flow of the contents, common to every contents model.
@@ -648,6 +666,7 @@ impl Case {
                         wavelength_max,
                         inclination_min,
                         inclination_max,
+                        ..
                     } => {
                         c.positive("contents.slug_wavelength_min", *wavelength_min, "m");
                         c.finite(

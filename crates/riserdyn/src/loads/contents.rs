@@ -21,7 +21,7 @@
 
 use crate::loads::axial::PressureTerms;
 use crate::loads::bending::turning_angle;
-use crate::model::{Contents, Flow, Riser, SlugModel};
+use crate::model::{Contents, Flow, Riser, SlugModel, SlugPhase};
 use crate::trig::sin_cos;
 use crate::vec2::Vec2;
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -194,6 +194,11 @@ enum Wave {
         /// [`InternalFlow::resolve_inclination_limits`] (empty before: `atan2` then;
         /// None for a vertical element).
         reference: Vec<Option<ReferenceTangent>>,
+        /// The phase law.
+        phase: SlugPhase,
+        /// [`SlugPhase::Integrated`]: the one slug frequency ω = k_0 U_m (rad/s) of the
+        /// lowest element in the initial shape, set with the limits (NaN before).
+        omega: f64,
     },
 }
 
@@ -256,6 +261,7 @@ impl InternalFlow {
                         wavelength_max,
                         inclination_min,
                         inclination_max,
+                        phase,
                     },
                 ..
             } => Wave::Inclination {
@@ -265,6 +271,8 @@ impl InternalFlow {
                 l_max: *wavelength_max,
                 velocity: flow.velocity,
                 reference: Vec::new(),
+                phase: *phase,
+                omega: f64::NAN,
             },
         };
         let lambda = friction_factor(flow.roughness, riser.inner_diameter);
@@ -292,7 +300,11 @@ impl InternalFlow {
         if let Wave::Inclination {
             theta_min,
             theta_max,
+            l_min,
+            l_max,
+            velocity,
             reference,
+            omega,
             ..
         } = &mut self.wave
         {
@@ -310,6 +322,10 @@ impl InternalFlow {
             }
             if theta_max.is_nan() {
                 *theta_max = angles().fold(f64::NEG_INFINITY, f64::max);
+            }
+            if let Some(first) = angles().next() {
+                let ls = inclination_wavelength(first, *theta_min, *theta_max, *l_min, *l_max);
+                *omega = 2.0 * PI / ls * *velocity;
             }
         }
     }
@@ -385,6 +401,8 @@ impl InternalFlow {
                 l_min,
                 l_max,
                 velocity,
+                phase,
+                omega,
                 ..
             } => {
                 let ls = inclination_wavelength(
@@ -395,7 +413,13 @@ impl InternalFlow {
                     *l_max,
                 );
                 let k = 2.0 * std::f64::consts::PI / ls;
-                Some((k, k * velocity))
+                Some((
+                    k,
+                    match phase {
+                        SlugPhase::Paper => k * velocity,
+                        SlugPhase::Integrated => *omega,
+                    },
+                ))
             }
         }
     }
@@ -479,28 +503,54 @@ impl InternalFlow {
                 l_max,
                 velocity,
                 reference,
+                phase,
+                omega,
             } => {
                 let tangent = &tangent[..n];
                 let (l0, arc) = (&self.unstretched[..n], &self.arc_length[..n]);
                 let (th_min, th_max) = (*theta_min, *theta_max);
                 // Eq. 28 as L_s = (θ − θ_max) · slope + L_s_min: one division per call.
                 let slope = (l_max - l_min) / (th_min - th_max);
+                // Element j's wave number and its inverse, from its current inclination.
+                let wave_number = |j: usize, tj: Vec2| {
+                    let theta = match reference.get(j) {
+                        Some(Some(r)) => r.inclination_of(tj),
+                        _ => inclination(tj),
+                    };
+                    let ls = (theta.clamp(th_min, th_max) - th_max) * slope + l_min;
+                    (2.0 * PI / ls, ls * (0.5 / PI))
+                };
+                // Integrated phase: Φ at each element's start, ∫ k ds from the lower pin,
+                // so every element's wave number is needed first (from the bottom up).
+                let integrated: Vec<f64> = match phase {
+                    SlugPhase::Paper => Vec::new(),
+                    SlugPhase::Integrated => {
+                        let mut at = 0.0;
+                        (0..n)
+                            .map(|j| {
+                                let start = at;
+                                at += wave_number(j, tangent[j]).0 * l0[j];
+                                start
+                            })
+                            .collect()
+                    }
+                };
+                // The phase at element j's start, of wave number k.
+                let start_phase = |j: usize, k: f64| match phase {
+                    SlugPhase::Paper => k * arc[j] - k * velocity * t,
+                    SlugPhase::Integrated => integrated[j] - omega * t,
+                };
                 let phases = |lo: usize, block: &mut [Phases]| {
                     // Stage 1: each element's wave number from its current inclination.
                     let tangent = &tangent[lo..lo + block.len()];
                     for ((j, p), &tj) in (lo..).zip(block.iter_mut()).zip(tangent) {
-                        let theta = match reference.get(j) {
-                            Some(Some(r)) => r.inclination_of(tj),
-                            _ => inclination(tj),
-                        };
-                        let ls = (theta.clamp(th_min, th_max) - th_max) * slope + l_min;
-                        (p.k, p.inv_k) = (2.0 * PI / ls, ls * (0.5 / PI));
+                        (p.k, p.inv_k) = wave_number(j, tj);
                     }
                     // Stage 2: the start's phase, then the midpoint and end by rotating
                     // through half an element, k L0 / 2: two sin_cos instead of three.
                     for (j, p) in (lo..).zip(block.iter_mut()) {
-                        let (k, s0) = (p.k, arc[j]);
-                        let (sin0, cos0) = sin_cos(k * s0 - k * velocity * t);
+                        let k = p.k;
+                        let (sin0, cos0) = sin_cos(start_phase(j, k));
                         let (sin_d, cos_d) = sin_cos(0.5 * k * l0[j]);
                         let (sin1, cos1) =
                             (sin0 * cos_d + cos0 * sin_d, cos0 * cos_d - sin0 * sin_d);
@@ -593,7 +643,7 @@ impl InternalFlow {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{AxialDamping, Contents, Flow, Mesh, Riser, SlugModel};
+    use crate::model::{AxialDamping, Contents, Flow, Mesh, Riser, SlugModel, SlugPhase};
 
     /// Unit vector at direction angle `a` (rad).
     fn unit(a: f64) -> Vec2 {
@@ -626,6 +676,10 @@ mod tests {
 
     /// Slug model 2 on a 1400 m, 80-element riser with the given inclination limits.
     fn model_2(limits: Option<(f64, f64)>) -> (Contents, Riser) {
+        model_2_phase(limits, SlugPhase::Paper)
+    }
+
+    fn model_2_phase(limits: Option<(f64, f64)>, phase: SlugPhase) -> (Contents, Riser) {
         let contents = Contents::Slug {
             liquid_density: 900.0,
             gas_density: 500.0,
@@ -634,6 +688,7 @@ mod tests {
                 wavelength_max: 10.5,
                 inclination_min: limits.map(|l| l.0),
                 inclination_max: limits.map(|l| l.1),
+                phase,
             },
             flow: Flow {
                 velocity: 6.0,
@@ -693,6 +748,105 @@ mod tests {
                 assert!((a.density - b.density).abs() <= 1e-11 * a.density);
                 assert!((a.weight - b.weight).abs() <= 1e-11 * a.weight.abs());
                 assert!((a.pressure - b.pressure).abs() <= 1e-11 * a.pressure.abs());
+            }
+        }
+    }
+
+    /// Unit tangents and lengths of a shape's elements.
+    fn geometry(shape: &[Vec2]) -> (Vec<Vec2>, Vec<f64>) {
+        let t = shape
+            .windows(2)
+            .map(|w| (w[1] - w[0]) * (1.0 / (w[1] - w[0]).norm()))
+            .collect();
+        (t, shape.windows(2).map(|w| (w[1] - w[0]).norm()).collect())
+    }
+
+    #[test]
+    fn integrated_phase_is_the_papers_where_the_inclination_is_one() {
+        // A straight riser 1400 m long at 0.5 rad, unstretched: one k everywhere, so
+        // ∫ k ds = k s and ω = k U_m, as in the paper's law.
+        let a = 0.5_f64;
+        let shape: Vec<Vec2> = (0..=80)
+            .map(|i| Vec2::new(a.cos(), a.sin()) * (17.5 * i as f64))
+            .collect();
+        let (tangent, length) = geometry(&shape);
+        let flow = |phase| {
+            let (contents, riser) = model_2_phase(Some((-0.2, 1.2)), phase);
+            let mut f = InternalFlow::new(&contents, &riser, 1024.0, 9.81).unwrap();
+            f.resolve_inclination_limits(&shape);
+            f
+        };
+        let (paper, integrated) = (flow(SlugPhase::Paper), flow(SlugPhase::Integrated));
+        let mut x = vec![ContentsState::default(); 80];
+        let mut y = x.clone();
+        for t in [0.0, 1.3, 77.7] {
+            paper.evaluate(t, &shape, &tangent, &length, &mut x);
+            integrated.evaluate(t, &shape, &tangent, &length, &mut y);
+            for (p, q) in x.iter().zip(&y) {
+                assert!((p.density - q.density).abs() <= 1e-9 * p.density);
+                assert!((p.weight - q.weight).abs() <= 1e-9 * p.weight.abs());
+            }
+        }
+    }
+
+    #[test]
+    fn integrated_phase_weights_a_continuous_wave_exactly() {
+        // Two straight parts of 40 elements, at 0.1 and 0.9 rad: k_1 on the first, k_2 on
+        // the second. The integrated wave sin(Φ(s) − ωt) with Φ continuous at the kink
+        // s_k: each element's contents weight is g A_i times ∫ ρ ds of that wave
+        // (closed form), and the wave is continuous across the kink.
+        let (a1, a2, l) = (0.1_f64, 0.9_f64, 17.5);
+        let mut shape = vec![Vec2::ZERO];
+        for i in 0..80 {
+            let a = if i < 40 { a1 } else { a2 };
+            shape.push(shape[i] + Vec2::new(a.cos(), a.sin()) * l);
+        }
+        let (tangent, length) = geometry(&shape);
+        let (contents, riser) = model_2_phase(Some((0.1, 0.9)), SlugPhase::Integrated);
+        let mut f = InternalFlow::new(&contents, &riser, 1024.0, 9.81).unwrap();
+        f.resolve_inclination_limits(&shape);
+        let Contents::Slug {
+            liquid_density,
+            gas_density,
+            flow,
+            ..
+        } = &contents
+        else {
+            unreachable!()
+        };
+        let (rho_m, rho_f) = (
+            0.5 * (liquid_density + gas_density),
+            0.5 * (liquid_density - gas_density),
+        );
+        // L_s = 10.5 m at the flattest (0.1 rad), 2.44 m at the steepest (0.9 rad).
+        let (k1, k2) = (2.0 * PI / 10.5, 2.0 * PI / 2.44);
+        let omega = k1 * flow.velocity;
+        let sk = 40.0 * l;
+        let phi = |s: f64| {
+            if s <= sk {
+                k1 * s
+            } else {
+                k1 * sk + k2 * (s - sk)
+            }
+        };
+        let area = riser.inner_area();
+        let mut out = vec![ContentsState::default(); 80];
+        for t in [0.0, 2.1, 55.5] {
+            f.evaluate(t, &shape, &tangent, &length, &mut out);
+            for (j, c) in out.iter().enumerate() {
+                let (sa, sb) = (j as f64 * l, (j + 1) as f64 * l);
+                let k = if j < 40 { k1 } else { k2 };
+                let exact = 9.81
+                    * area
+                    * (rho_m * l
+                        + rho_f / k * ((phi(sa) - omega * t).cos() - (phi(sb) - omega * t).cos()));
+                assert!(
+                    (c.weight - exact).abs() <= 1e-7 * exact.abs(),
+                    "element {j}: {} vs {exact}",
+                    c.weight
+                );
+                let mid = rho_m + rho_f * (phi(0.5 * (sa + sb)) - omega * t).sin();
+                assert!((c.density - mid).abs() <= 1e-9 * mid, "element {j}");
             }
         }
     }

@@ -128,6 +128,7 @@ pub fn slug_inclination() -> Contents {
             wavelength_max: 10.5,
             inclination_min: None,
             inclination_max: None,
+            phase: SlugPhase::Paper,
         },
         flow: paper_flow(),
     }
