@@ -1301,28 +1301,30 @@ fn findings(outcome: &StudyOutcome, numbers: &[CaseNumbers]) -> Vec<Finding> {
 
 // ---- Mesh convergence ------------------------------------------------------------------
 
-/// The cases of a study that are one case on several meshes: a case `B` and the cases
-/// `B_elements-N` of a sweep over `riser.elements`, sorted coarse to fine.
+/// The cases of a study that are one case on several meshes: the cases `B_elements-N`
+/// of a sweep over `riser.elements` and the case `B` if there is one, sorted coarse to
+/// fine; a group needs two meshes at least.
 fn mesh_groups<'a>(
     outcome: &'a StudyOutcome,
     numbers: &'a [CaseNumbers],
-) -> Vec<(&'a str, Vec<(&'a CaseOutcome, &'a CaseNumbers)>)> {
+) -> Vec<(String, Vec<(&'a CaseOutcome, &'a CaseNumbers)>)> {
     let all: Vec<_> = outcome.cases.iter().zip(numbers).collect();
-    all.iter()
-        .filter(|(c, _)| !c.name.contains("_elements-"))
-        .filter_map(|&(base, n)| {
-            let prefix = format!("{}_elements-", base.name);
+    let mut prefixes: Vec<&str> = all
+        .iter()
+        .filter_map(|(c, _)| c.name.split_once("_elements-").map(|(p, _)| p))
+        .collect();
+    prefixes.dedup();
+    prefixes
+        .into_iter()
+        .filter_map(|prefix| {
+            let swept = format!("{prefix}_elements-");
             let mut group: Vec<_> = all
                 .iter()
-                .filter(|(c, _)| c.name.starts_with(&prefix))
+                .filter(|(c, _)| c.name == prefix || c.name.starts_with(&swept))
                 .copied()
                 .collect();
-            if group.is_empty() {
-                return None;
-            }
-            group.push((base, n));
             group.sort_by_key(|(c, _)| c.case.riser.element_count());
-            Some((base.name.as_str(), group))
+            (group.len() >= 2).then(|| (prefix.to_string(), group))
         })
         .collect()
 }

@@ -121,8 +121,13 @@ fn run_case(
         arc_length_node: sim.arc_lengths(),
         planned_records: sim.output_times().len(),
     };
-    let writer = ResultsWriter::create(&dir.join(&c.name), &layout)
-        .map_err(|e| format!("case {}: {e}", c.name))?;
+    let create = if study.fields {
+        ResultsWriter::create
+    } else {
+        ResultsWriter::create_without_fields
+    };
+    let writer =
+        create(&dir.join(&c.name), &layout).map_err(|e| format!("case {}: {e}", c.name))?;
     let collector = Collector::new(case.riser.element_count(), start_up, snapshots.to_vec());
     let mut recorder = Tee(Tee(writer, collector), Progress { bar, last: 0.0 });
     let start = Instant::now();

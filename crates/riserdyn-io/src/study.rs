@@ -8,6 +8,7 @@
 //! start_up = 100.0            # s: statistics and spectra use t >= start_up
 //! snapshots = [0.0, 400.0]    # s: configurations reported
 //! modes = 20                  # natural modes per case (0: no modal analysis)
+//! fields = true               # each case writes fields.nc (false: time series only)
 //!
 //! [[case]]
 //! name = "T1"
@@ -82,6 +83,8 @@ struct RawStudy {
     snapshots: Vec<f64>,
     #[serde(default = "default_modes")]
     modes: usize,
+    #[serde(default = "default_fields")]
+    fields: bool,
     #[serde(rename = "case", default)]
     cases: Vec<RawCase>,
     #[serde(rename = "sweep", default)]
@@ -162,6 +165,10 @@ fn default_base() -> String {
 
 fn default_modes() -> usize {
     20
+}
+
+fn default_fields() -> bool {
+    true
 }
 
 /// Whether `name` can name a case (and its results directory).
@@ -358,6 +365,8 @@ pub struct Study {
     pub snapshots: Vec<f64>,
     /// Natural modes computed for each case (0: no modal analysis).
     pub modes: usize,
+    /// Each case writes `fields.nc` (false: only `timeseries.csv` and `summary.json`).
+    pub fields: bool,
     /// The cases, in file order.
     pub cases: Vec<StudyCase>,
     /// The study file's text.
@@ -517,6 +526,7 @@ pub fn load_study_str(
         start_up: raw.start_up,
         snapshots: raw.snapshots,
         modes: raw.modes,
+        fields: raw.fields,
         cases,
         text: text.to_string(),
     })
@@ -648,6 +658,8 @@ mod tests {
         let s = load_study("resonance", CaseLimit::Capped).unwrap();
         assert_eq!(s.cases.len(), 202);
         assert_eq!(s.modes, 0);
+        // 202 cases of 1307 elements and 3001 records would write 50 GB of fields.
+        assert!(!s.fields);
         for (k, c) in s.cases.iter().enumerate() {
             let case = &c.loaded.case;
             let f = 0.40 + 0.01 * (k % 101) as f64;

@@ -49,7 +49,8 @@ pub struct ResultsLayout {
 pub struct ResultsWriter {
     dir: PathBuf,
     csv: TimeSeriesCsv,
-    fields: FieldsNetcdf,
+    /// `None` when the caller asked for the time series only ([`ResultsWriter::create_without_fields`]).
+    fields: Option<FieldsNetcdf>,
     nodes: usize,
     last_time: Option<f64>,
     failed: bool,
@@ -60,6 +61,17 @@ impl ResultsWriter {
     /// Results files of an earlier run in `dir` (`summary.json`, `fields.nc`,
     /// `timeseries.csv`) are removed first, so the directory never mixes two runs.
     pub fn create(dir: &Path, layout: &ResultsLayout) -> io::Result<Self> {
+        Self::start(dir, layout, true)
+    }
+
+    /// As [`create`](Self::create), without `fields.nc`: the time series and the
+    /// summary only (a study's sweep, whose report needs no fields, would otherwise
+    /// write N × nodes × records numbers per case).
+    pub fn create_without_fields(dir: &Path, layout: &ResultsLayout) -> io::Result<Self> {
+        Self::start(dir, layout, false)
+    }
+
+    fn start(dir: &Path, layout: &ResultsLayout, with_fields: bool) -> io::Result<Self> {
         std::fs::create_dir_all(dir).map_err(|e| atomic::with_path(dir, e))?;
         for name in [summary::FILE_NAME, netcdf::FILE_NAME, csv::FILE_NAME] {
             let path = dir.join(name);
@@ -70,7 +82,11 @@ impl ResultsWriter {
                 _ => {}
             }
         }
-        let fields = FieldsNetcdf::create(&dir.join(netcdf::FILE_NAME), layout)?;
+        let fields = if with_fields {
+            Some(FieldsNetcdf::create(&dir.join(netcdf::FILE_NAME), layout)?)
+        } else {
+            None
+        };
         let csv = TimeSeriesCsv::create(&dir.join(csv::FILE_NAME))?;
         Ok(Self {
             dir: dir.to_path_buf(),
@@ -103,7 +119,9 @@ impl ResultsWriter {
             )));
         }
         self.csv.finish()?;
-        self.fields.finish()?;
+        if let Some(fields) = self.fields {
+            fields.finish()?;
+        }
         summary::write_summary(&self.dir.join(summary::FILE_NAME), summary)
     }
 
@@ -131,7 +149,10 @@ impl ResultsWriter {
                 ),
             ));
         }
-        let r = self.csv.write(s).and_then(|()| self.fields.write(s));
+        let r = self.csv.write(s).and_then(|()| match &mut self.fields {
+            Some(fields) => fields.write(s),
+            None => Ok(()),
+        });
         match r {
             Ok(()) => {
                 self.last_time = Some(s.time);

@@ -396,3 +396,23 @@ fn results_netcdf_bytes_match_netcdf3_record_writer() {
         "fields.nc differs from netcdf3's own output"
     );
 }
+
+#[test]
+fn results_without_fields_write_the_time_series_and_summary_only() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("out");
+    let samples: Vec<Owned> = (0..4).map(Owned::new).collect();
+    let mut w = ResultsWriter::create_without_fields(&dir, &layout(4)).unwrap();
+    for s in &samples {
+        w.record(&s.sample()).unwrap();
+    }
+    w.finish(&json!({"status": "ok"})).unwrap();
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["summary.json", "timeseries.csv"]);
+    let text = std::fs::read_to_string(dir.join("timeseries.csv")).unwrap();
+    assert_eq!(text.lines().count(), 1 + samples.len());
+}
