@@ -58,10 +58,13 @@ def durations(out: Path) -> list[float]:
 def shortened(name: str, seconds: float, work: Path) -> Path:
     """The study file with RK4, every case cut to `seconds` and no modal analysis."""
     text = (STUDIES / f"{name}.toml").read_text()
-    extra = (f'"simulation.integrator=rk4", "simulation.duration={seconds}", '
-             f'"simulation.output_interval={seconds / 5}", ')
-    text, n = re.subn(r"^set = \[", "set = [" + extra, text, count=1, flags=re.M)
-    assert n == 1, name
+    extra = (f', "simulation.integrator=rk4", "simulation.duration={seconds}", '
+             f'"simulation.output_interval={seconds / 5}"')
+    # Last in the study-wide list, after the study's own duration and output interval.
+    start = re.search(r"^set = \[", text, flags=re.M)
+    assert start, name
+    end = text.index("]", start.end())
+    text = text[:end].rstrip().rstrip(",") + extra + text[end:]
     text = re.sub(r"^modes = \d+", "modes = 0", text, flags=re.M)
     if not re.search(r"^modes = ", text, flags=re.M):
         text = text.replace("\nset = [", "\nmodes = 0\nset = [", 1)
