@@ -52,8 +52,8 @@ enum Command {
     },
     /// Validate a case file (and overrides) without running it.
     Check {
-        /// Case file (TOML).
-        case: PathBuf,
+        /// Case file (TOML); omitted: the embedded default case.
+        case: Option<PathBuf>,
         /// Override a case key by its dotted path (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         overrides: Vec<String>,
@@ -133,7 +133,7 @@ fn main() -> ExitCode {
             overrides,
             quiet,
         } => run(case.as_deref(), &out, &overrides, quiet),
-        Command::Check { case, overrides } => check(&case, &overrides),
+        Command::Check { case, overrides } => check(case.as_deref(), &overrides),
         Command::Init { path, force } => init(&path, force),
         Command::Study {
             study,
@@ -166,14 +166,14 @@ fn load(case: Option<&Path>, overrides: &[String]) -> Result<LoadedCase, Failure
     loaded.map_err(|e| input(anyhow::anyhow!("{e}")))
 }
 
-fn check(case: &Path, overrides: &[String]) -> Result<(), Failure> {
-    let loaded = load(Some(case), overrides)?;
+fn check(case: Option<&Path>, overrides: &[String]) -> Result<(), Failure> {
+    let loaded = load(case, overrides)?;
     let sim = Simulation::new(&loaded.case).map_err(input)?;
     warn(&sim);
     let c = sim.catenary();
     println!(
         "{}: valid. Initial catenary: horizontal tension {:.1} kN, top {:.1} kN, bottom {:.1} kN, laid length {:.1} m.",
-        case.display(),
+        case.map_or("default case".to_string(), |c| c.display().to_string()),
         c.horizontal_tension() / 1e3,
         c.top_tension() / 1e3,
         c.bottom_tension() / 1e3,

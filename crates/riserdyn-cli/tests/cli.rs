@@ -42,6 +42,14 @@ fn assert_refused(o: &Output, parts: &[&str]) {
 }
 
 #[test]
+fn check_without_a_case_checks_the_default_case() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = riserdyn(dir.path(), &["check", "--set", "waves.height=2"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).starts_with("default case: valid"));
+}
+
+#[test]
 fn init_writes_a_case_that_checks() {
     let dir = tempfile::tempdir().unwrap();
     let o = riserdyn(dir.path(), &["init", "my.toml"]);

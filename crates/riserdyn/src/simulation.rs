@@ -625,29 +625,46 @@ impl Simulation {
             time_step,
             ..RunReport::default()
         };
-        let fail = |error, report: &RunReport, integrator: &Stepper| RunFailure {
+        // The integrator's work plus the evaluation at each output time (tensions and
+        // reactions of the output state).
+        let mut output_evaluations = 0;
+        let counted = |integrator: &Stepper, output_evaluations: u64| Statistics {
+            force_evaluations: integrator.statistics().force_evaluations + output_evaluations,
+            ..integrator.statistics()
+        };
+        let fail = |error, report: &RunReport, statistics| RunFailure {
             error,
             report: RunReport {
-                statistics: integrator.statistics(),
+                statistics,
                 ..*report
             },
         };
         for t in self.output_times() {
             if let Err(e) = integrator.advance_to(&mut ode, t) {
                 let error = self.diverged(&e);
-                return Err(fail(error, &report, &integrator));
+                return Err(fail(
+                    error,
+                    &report,
+                    counted(&integrator, output_evaluations),
+                ));
             }
             ode.evaluate(t, integrator.state());
+            output_evaluations += 1;
             if let Err(e) = recorder.record(&ode.sample(t)) {
-                return Err(fail(SimulationError::Recorder(e), &report, &integrator));
+                let statistics = counted(&integrator, output_evaluations);
+                return Err(fail(SimulationError::Recorder(e), &report, statistics));
             }
             report.outputs += 1;
             report.end_time = t;
             if let Some(error) = self.runaway(&ode, t) {
-                return Err(fail(error, &report, &integrator));
+                return Err(fail(
+                    error,
+                    &report,
+                    counted(&integrator, output_evaluations),
+                ));
             }
         }
-        report.statistics = integrator.statistics();
+        report.statistics = counted(&integrator, output_evaluations);
         Ok(report)
     }
 

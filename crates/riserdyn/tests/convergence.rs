@@ -88,3 +88,23 @@ fn a_too_long_fixed_step_diverges_with_a_clear_error_and_keeps_the_results() {
     assert!(rec.top_tension().iter().all(|t| t.is_finite()));
     assert!(failure.report.statistics.steps > 0);
 }
+
+#[test]
+fn every_force_evaluation_is_counted_output_times_included() {
+    // RK4 evaluates four times a step and once at the start; each output time costs one
+    // more evaluation of the output state (tensions, reactions).
+    let mut case = common::paper_case();
+    case.simulation.duration = 2.0;
+    case.simulation.output_interval = 0.5;
+    case.simulation.integrator = Integrator::Rk4 {
+        time_step: Some(0.01),
+        courant: 0.9,
+    };
+    let sim = Simulation::new(&case).unwrap();
+    let mut rec = MemoryRecorder::default();
+    let report = sim.run(&mut rec).unwrap();
+    let s = report.statistics;
+    assert_eq!(report.outputs, 5);
+    assert_eq!(s.steps, 200);
+    assert_eq!(s.force_evaluations, 4 * s.steps + 1 + report.outputs as u64);
+}
