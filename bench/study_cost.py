@@ -22,8 +22,6 @@ from __future__ import annotations
 import argparse
 import json
 import re
-import resource
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -33,20 +31,10 @@ sys.path.insert(0, str(REPO / "bench"))
 sys.path.insert(0, str(REPO / "validation"))
 import common  # noqa: E402
 import compare  # noqa: E402
+from implicit_speed import timed  # noqa: E402
 
 BINARY = REPO / "target" / "release" / "riserdyn"
 STUDIES = REPO / "cases" / "studies"
-
-
-def child_cpu() -> float:
-    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return ru.ru_utime + ru.ru_stime
-
-
-def timed(args: list[str]) -> float:
-    c = child_cpu()
-    subprocess.run(args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    return child_cpu() - c
 
 
 def durations(out: Path) -> list[float]:

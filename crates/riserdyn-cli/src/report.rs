@@ -1338,8 +1338,14 @@ pub fn observed_order(f: [f64; 3], r: f64) -> Option<f64> {
 
 /// The amplitude (kN) of the slug line (slug model 1) in one of a case's collected
 /// histories from the start-up on.
-fn slug_line(c: &CaseOutcome, start_up: f64, history: &[f64]) -> Option<f64> {
+pub(crate) fn slug_line(c: &CaseOutcome, start_up: f64, history: &[f64]) -> Option<f64> {
     let f = c.forcing.iter().find(|(what, _)| what == "slug")?.1;
+    line_of(c, f, start_up, history)
+}
+
+/// The amplitude (kN) at `f` (Hz), Hann-windowed, of one of a case's collected
+/// histories (N) from the start-up on.
+pub(crate) fn line_of(c: &CaseOutcome, f: f64, start_up: f64, history: &[f64]) -> Option<f64> {
     let col = &c.collected;
     let from = col.time.iter().position(|&t| t >= start_up)?;
     let n = history.len().min(col.time.len());

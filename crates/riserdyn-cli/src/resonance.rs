@@ -11,11 +11,10 @@
 //! the model has.
 
 use riserdyn::modes::{modes_up_to, Modes};
-use riserdyn::post::spectrum::line_amplitude;
 use riserdyn::Simulation;
 
 use crate::figures::{Figure, Panel, Series};
-use crate::report::{Block, CaseNumbers, N_PER_KN};
+use crate::report::{line_of as line, Block, CaseNumbers};
 use crate::study::{CaseOutcome, StudyOutcome};
 
 /// A mode is called axial when at least this share of its kinetic energy is along the
@@ -53,14 +52,6 @@ fn slug_frequency(c: &CaseOutcome) -> Option<f64> {
         .iter()
         .find(|(what, _)| what == "slug")
         .map(|p| p.1)
-}
-
-/// The windowed slug line of `history` (N) from `start_up` on, kN.
-fn line(c: &CaseOutcome, f: f64, start_up: f64, history: &[f64]) -> Option<f64> {
-    let col = &c.collected;
-    let from = col.time.iter().position(|&t| t >= start_up)?;
-    let n = history.len().min(col.time.len());
-    (n > from + 1).then(|| line_amplitude(&col.time[from..n], &history[from..n], f) / N_PER_KN)
 }
 
 /// The frequency sweeps of a study: per sweep name, its cases sorted by slug frequency

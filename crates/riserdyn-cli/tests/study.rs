@@ -64,19 +64,21 @@ fn results_are_identical_whatever_the_number_of_threads() {
     assert!(report.contains("mesh_elements-60"));
 }
 
-#[test]
-fn a_bad_study_is_refused_before_anything_runs() {
+/// Runs `riserdyn study bad.toml --out o` on `text` in a fresh directory.
+fn study_of(text: &str) -> (tempfile::TempDir, std::process::Output) {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(
-        dir.path().join("bad.toml"),
-        STUDY.replace("contents.model=none", "contents.model=nothing"),
-    )
-    .unwrap();
+    std::fs::write(dir.path().join("bad.toml"), text).unwrap();
     let o = Command::new(env!("CARGO_BIN_EXE_riserdyn"))
         .current_dir(dir.path())
         .args(["study", "bad.toml", "--out", "o", "--quiet"])
         .output()
         .unwrap();
+    (dir, o)
+}
+
+#[test]
+fn a_bad_study_is_refused_before_anything_runs() {
+    let (dir, o) = study_of(&STUDY.replace("contents.model=none", "contents.model=nothing"));
     let e = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{e}");
     assert!(
@@ -88,17 +90,8 @@ fn a_bad_study_is_refused_before_anything_runs() {
 
 #[test]
 fn a_bad_sweep_is_refused_with_its_line_key_and_value() {
-    let dir = tempfile::tempdir().unwrap();
-    std::fs::write(
-        dir.path().join("bad.toml"),
-        STUDY.replace("values = [40, 60]", "start = 40, stop = 60, step = -10"),
-    )
-    .unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_riserdyn"))
-        .current_dir(dir.path())
-        .args(["study", "bad.toml", "--out", "o", "--quiet"])
-        .output()
-        .unwrap();
+    let (dir, o) =
+        study_of(&STUDY.replace("values = [40, 60]", "start = 40, stop = 60, step = -10"));
     let e = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{e}");
     assert!(

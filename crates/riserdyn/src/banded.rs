@@ -275,6 +275,13 @@ fn substitute<'a>(b: f64, near: (f64, f64), far: impl Iterator<Item = (&'a f64, 
 mod tests {
     use super::*;
 
+    fn max_difference(a: &[f64], b: &[f64]) -> f64 {
+        a.iter()
+            .zip(b)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max)
+    }
+
     /// A band matrix with entries from a simple deterministic sequence, and a small
     /// diagonal so that pivoting is needed.
     fn sample(n: usize, kl: usize, ku: usize, diagonal: f64) -> BandMatrix {
@@ -311,11 +318,7 @@ mod tests {
                 assert_eq!(lu.interchanged, d < 0.1, "kl {kl} ku {ku} d {d}");
             }
             lu.solve_in_place(&mut b);
-            let err = x
-                .iter()
-                .zip(&b)
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0, f64::max);
+            let err = max_difference(&x, &b);
             assert!(err < 1e-10, "n {n} kl {kl} ku {ku}: {err}");
             // The dense solver of faer agrees.
             let dense = faer::Mat::from_fn(n, n, |i, j| m.get(i, j));
@@ -352,11 +355,7 @@ mod tests {
         let mut b = vec![0.0; n];
         m.mul(&x, &mut b);
         lu.solve_in_place(&mut b);
-        let err = x
-            .iter()
-            .zip(&b)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
+        let err = max_difference(&x, &b);
         assert!(err < 1e-8, "{err}");
     }
 

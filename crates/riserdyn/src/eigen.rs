@@ -226,26 +226,26 @@ impl SymmetricBand {
             .map(|i| 1.0 + 0.5 * ((i as f64 + 1.0) * 0.618_033_988_75).fract())
             .collect();
         for _ in 0..3 {
-            for q in &cluster {
-                let d: f64 = q.iter().zip(&x).map(|(a, b)| a * b).sum();
-                x.iter_mut()
-                    .zip(q.iter())
-                    .for_each(|(xi, qi)| *xi -= d * qi);
-            }
+            orthogonalise(&mut x, &cluster);
             normalise(&mut x);
             lu.solve_in_place(&mut x);
             if x.iter().any(|v| !v.is_finite()) {
                 return Err(EigenError::InverseIteration { index });
             }
         }
-        for q in &cluster {
-            let d: f64 = q.iter().zip(&x).map(|(a, b)| a * b).sum();
-            x.iter_mut()
-                .zip(q.iter())
-                .for_each(|(xi, qi)| *xi -= d * qi);
-        }
+        orthogonalise(&mut x, &cluster);
         normalise(&mut x);
         Ok(x)
+    }
+}
+
+/// Removes from `x` its components along the unit vectors `basis` (Gram-Schmidt).
+fn orthogonalise(x: &mut [f64], basis: &[&Vec<f64>]) {
+    for q in basis {
+        let d: f64 = q.iter().zip(x.iter()).map(|(a, b)| a * b).sum();
+        x.iter_mut()
+            .zip(q.iter())
+            .for_each(|(xi, qi)| *xi -= d * qi);
     }
 }
 

@@ -520,17 +520,19 @@ impl InternalFlow {
                     let ls = (theta.clamp(th_min, th_max) - th_max) * slope + l_min;
                     (2.0 * PI / ls, ls * (0.5 / PI))
                 };
-                // Integrated phase: Φ at each element's start, ∫ k ds from the lower pin,
-                // so every element's wave number is needed first (from the bottom up).
-                let integrated: Vec<f64> = match phase {
+                // Integrated phase: each element's (k, 1/k) and Φ at its start, ∫ k ds
+                // from the lower pin, so every wave number is found first (from the bottom
+                // up), once.
+                let integrated: Vec<(f64, f64, f64)> = match phase {
                     SlugPhase::Paper => Vec::new(),
                     SlugPhase::Integrated => {
                         let mut at = 0.0;
                         (0..n)
                             .map(|j| {
+                                let (k, inv_k) = wave_number(j, tangent[j]);
                                 let start = at;
-                                at += wave_number(j, tangent[j]).0 * l0[j];
-                                start
+                                at += k * l0[j];
+                                (k, inv_k, start)
                             })
                             .collect()
                     }
@@ -538,13 +540,17 @@ impl InternalFlow {
                 // The phase at element j's start, of wave number k.
                 let start_phase = |j: usize, k: f64| match phase {
                     SlugPhase::Paper => k * arc[j] - k * velocity * t,
-                    SlugPhase::Integrated => integrated[j] - omega * t,
+                    SlugPhase::Integrated => integrated[j].2 - omega * t,
                 };
                 let phases = |lo: usize, block: &mut [Phases]| {
-                    // Stage 1: each element's wave number from its current inclination.
+                    // Stage 1: each element's wave number from its current inclination
+                    // (integrated: already found).
                     let tangent = &tangent[lo..lo + block.len()];
                     for ((j, p), &tj) in (lo..).zip(block.iter_mut()).zip(tangent) {
-                        (p.k, p.inv_k) = wave_number(j, tj);
+                        (p.k, p.inv_k) = match integrated.get(j) {
+                            Some(&(k, inv_k, _)) => (k, inv_k),
+                            None => wave_number(j, tj),
+                        };
                     }
                     // Stage 2: the start's phase, then the midpoint and end by rotating
                     // through half an element, k L0 / 2: two sin_cos instead of three.
