@@ -1,13 +1,17 @@
 //! The `riserdyn` command: run a case, check a case file, write a commented case file.
 //!
 //! Exit codes: 0 success; 1 the simulation failed (diverged; results up to the failure
-//! are kept); 2 bad input (case file, overrides, arguments); 3 an I/O failure.
+//! are kept); 2 bad input or a refused run (case file, overrides, arguments, a run too
+//! large for the machine, an output directory another run is writing); 3 an I/O
+//! failure; 130 and 143 interrupted by SIGINT and SIGTERM (results up to then kept).
 
 mod figures;
 mod modes_cmd;
 mod progress;
 mod report;
 mod resonance;
+mod resources;
+mod stop;
 mod study;
 
 use std::path::{Path, PathBuf};
@@ -40,7 +44,8 @@ enum Command {
     Run {
         /// Case file (TOML); omitted: the embedded default case (see `riserdyn init`).
         case: Option<PathBuf>,
-        /// Output directory (created if missing; earlier results in it are replaced).
+        /// Output directory (created if missing; earlier results in it are replaced
+        /// once this run's are complete).
         #[arg(long, default_value = "results")]
         out: PathBuf,
         /// Override a case key by its dotted path, e.g. --set waves.height=0 (repeatable).
@@ -49,6 +54,9 @@ enum Command {
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
+        /// Run even if the results would exceed 10 GB or the work hours of one core.
+        #[arg(long)]
+        force: bool,
     },
     /// Validate a case file (and overrides) without running it.
     Check {
@@ -68,12 +76,13 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
         /// Cases run in parallel (default: the number of cores).
-        #[arg(long)]
-        jobs: Option<usize>,
+        #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+        jobs: Option<u64>,
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
-        /// Run a study of more than 1000 cases.
+        /// Run a study of more than 1000 cases, or whose results exceed 10 GB, or
+        /// whose cases take hours each.
         #[arg(long)]
         force: bool,
     },
@@ -83,9 +92,9 @@ enum Command {
     Modes {
         /// Case file (TOML); omitted: the embedded default case.
         case: Option<PathBuf>,
-        /// How many of the lowest modes to report.
-        #[arg(long, default_value_t = 20)]
-        count: usize,
+        /// How many of the lowest modes to report (at least 1).
+        #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u64).range(1..))]
+        count: u64,
         /// Output directory.
         #[arg(long, default_value = "modes")]
         out: PathBuf,
@@ -132,7 +141,8 @@ fn main() -> ExitCode {
             out,
             overrides,
             quiet,
-        } => run(case.as_deref(), &out, &overrides, quiet),
+            force,
+        } => run(case.as_deref(), &out, &overrides, quiet, force),
         Command::Check { case, overrides } => check(case.as_deref(), &overrides),
         Command::Init { path, force } => init(&path, force),
         Command::Study {
@@ -141,13 +151,13 @@ fn main() -> ExitCode {
             jobs,
             quiet,
             force,
-        } => run_study(&study, out, jobs, quiet, force),
+        } => run_study(&study, out, jobs.map(|j| j as usize), quiet, force),
         Command::Modes {
             case,
             count,
             out,
             overrides,
-        } => modes(case.as_deref(), count, &out, &overrides),
+        } => modes(case.as_deref(), count as usize, &out, &overrides),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -173,13 +183,55 @@ fn check(case: Option<&Path>, overrides: &[String]) -> Result<(), Failure> {
     let c = sim.catenary();
     println!(
         "{}: valid. Initial catenary: horizontal tension {:.1} kN, top {:.1} kN, bottom {:.1} kN, laid length {:.1} m.",
-        case.map_or("default case".to_string(), |c| c.display().to_string()),
+        loaded.origin,
         c.horizontal_tension() / 1e3,
         c.top_tension() / 1e3,
         c.bottom_tension() / 1e3,
         c.laid_length()
     );
+    let layout = layout_of(&loaded, &sim);
+    println!(
+        "A run would take {}.",
+        resources::describe(&planned(&loaded, &sim, &layout, true))
+    );
     Ok(())
+}
+
+/// The results layout of a run of `sim`.
+fn layout_of(loaded: &LoadedCase, sim: &Simulation) -> ResultsLayout {
+    ResultsLayout {
+        case_name: loaded.case.name.clone(),
+        arc_length_node: sim.arc_lengths(),
+        planned_records: usize::try_from(sim.output_times().total()).unwrap_or(usize::MAX),
+    }
+}
+
+fn planned<'a>(
+    loaded: &'a LoadedCase,
+    sim: &Simulation,
+    layout: &'a ResultsLayout,
+    with_fields: bool,
+) -> resources::Planned<'a> {
+    resources::Planned {
+        name: &loaded.case.name,
+        estimate: sim.estimate(),
+        layout,
+        with_fields,
+    }
+}
+
+/// An I/O error as a failure: a refusal (exit 2) when the output directory is a file
+/// or busy, an I/O failure (exit 3) otherwise.
+fn output_failure(e: std::io::Error) -> Failure {
+    use std::io::ErrorKind;
+    let code = match e.kind() {
+        ErrorKind::ResourceBusy | ErrorKind::InvalidInput => 2,
+        _ => 3,
+    };
+    Failure {
+        code,
+        error: e.into(),
+    }
 }
 
 fn init(path: &Path, force: bool) -> Result<(), Failure> {
@@ -206,53 +258,105 @@ fn warn(sim: &Simulation) {
     }
 }
 
-fn run(case: Option<&Path>, out: &Path, overrides: &[String], quiet: bool) -> Result<(), Failure> {
+fn run(
+    case: Option<&Path>,
+    out: &Path,
+    overrides: &[String],
+    quiet: bool,
+    force: bool,
+) -> Result<(), Failure> {
     let loaded = load(case, overrides)?;
     let sim = Simulation::new(&loaded.case).map_err(input)?;
     warn(&sim);
-    let times = sim.output_times();
-    let layout = ResultsLayout {
-        case_name: loaded.case.name.clone(),
-        arc_length_node: sim.arc_lengths(),
-        planned_records: times.len(),
-    };
-    let writer = ResultsWriter::create(out, &layout).map_err(io)?;
+    let layout = layout_of(&loaded, &sim);
+    resources::check(&[planned(&loaded, &sim, &layout, true)], out, force)
+        .map_err(|e| input(anyhow::anyhow!(e)))?;
+    let stop = stop::StopSignal::install()
+        .context("installing the SIGINT/SIGTERM handlers")
+        .map_err(io)?;
+    let writer = ResultsWriter::create(out, &layout).map_err(output_failure)?;
     let mut recorder = progress::WithProgress::new(writer, loaded.case.simulation.duration, quiet);
     let start = Instant::now();
-    let outcome = sim.run(&mut recorder);
+    let outcome = sim.run_until(&mut recorder, stop.flag());
     let wall = start.elapsed().as_secs_f64();
     let writer = recorder.finish();
-    let (report, status, error) = match &outcome {
-        Ok(r) => (*r, "completed", None),
-        Err(f) => (f.report, "failed", Some(f.error.to_string())),
-    };
-    let summary = summary(&loaded, &sim, &report, status, error.as_deref(), wall);
+    let ended = Ended::of(&outcome);
+    let summary = summary(&loaded, &sim, &ended, wall);
     writer
         .finish(&summary)
         .with_context(|| format!("writing results into {}", out.display()))
         .map_err(io)?;
-    let s = report.statistics;
+    let s = ended.report.statistics;
     let line = format!(
         "{} s simulated in {wall:.2} s wall: {} steps, {} rejected, {} force evaluations; results in {}",
-        report.end_time,
+        ended.report.end_time,
         s.steps,
         s.rejected_steps,
         s.force_evaluations,
         out.display()
     );
-    match outcome {
-        Ok(_) => {
+    match (ended.status, ended.error) {
+        (Status::Completed, _) => {
             println!("{line}");
             Ok(())
         }
-        Err(f) => Err(Failure {
+        (Status::Interrupted, _) => Err(Failure {
+            code: stop.exit_code().unwrap_or(130),
+            error: anyhow::anyhow!("interrupted: {line}"),
+        }),
+        (Status::Failed, error) => Err(Failure {
             code: 1,
             error: anyhow::anyhow!(
                 "{}\n(results up to t = {} s kept: {line})",
-                f.error,
-                report.end_time
+                error.unwrap_or_default(),
+                ended.report.end_time
             ),
         }),
+    }
+}
+
+/// How a run ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Status {
+    Completed,
+    Failed,
+    Interrupted,
+}
+
+impl Status {
+    fn name(self) -> &'static str {
+        match self {
+            Status::Completed => "completed",
+            Status::Failed => "failed",
+            Status::Interrupted => "interrupted",
+        }
+    }
+}
+
+/// A run's end: its status, its work and the error that stopped it.
+struct Ended {
+    status: Status,
+    report: RunReport,
+    error: Option<String>,
+}
+
+impl Ended {
+    fn of(outcome: &Result<RunReport, riserdyn::RunFailure>) -> Self {
+        match outcome {
+            Ok(r) => Self {
+                status: Status::Completed,
+                report: *r,
+                error: None,
+            },
+            Err(f) => Self {
+                status: match f.error {
+                    riserdyn::SimulationError::Interrupted { .. } => Status::Interrupted,
+                    _ => Status::Failed,
+                },
+                report: f.report,
+                error: Some(f.error.to_string()),
+            },
+        }
     }
 }
 
@@ -295,13 +399,33 @@ fn run_study(
     };
     let study = load_study(name, limit).map_err(|e| input(anyhow::anyhow!("{e}")))?;
     let out = out.unwrap_or_else(|| PathBuf::from(format!("study-{}", study.name)));
-    let jobs = jobs
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
-        .max(1);
-    let outcome = study::run_study(&study, &out, jobs, quiet).map_err(|e| Failure {
-        code: 1,
-        error: anyhow::anyhow!(e),
-    })?;
+    let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let stop = stop::StopSignal::install()
+        .context("installing the SIGINT/SIGTERM handlers")
+        .map_err(io)?;
+    std::fs::create_dir_all(&out)
+        .with_context(|| format!("creating {}", out.display()))
+        .map_err(io)?;
+    let _lock = riserdyn_io::results::lock::DirectoryLock::acquire(&out).map_err(output_failure)?;
+    let outcome =
+        study::run_study(&study, &out, jobs, quiet, force, stop.flag()).map_err(|e| match e {
+            study::StudyFailure::Refused(e) => input(anyhow::anyhow!(e)),
+            study::StudyFailure::Failed(e) => Failure {
+                code: 1,
+                error: anyhow::anyhow!(e),
+            },
+        })?;
+    if outcome.interrupted {
+        return Err(Failure {
+            code: stop.exit_code().unwrap_or(130),
+            error: anyhow::anyhow!(
+                "interrupted: {} of {} cases run (the last ones cut short, status \
+                 \"interrupted\" in their summary.json); no report written",
+                outcome.cases.len(),
+                study.cases.len()
+            ),
+        });
+    }
     let dir = study::study_dir(&out);
     report::write(&dir, &study, &outcome)
         .with_context(|| format!("writing the report into {}", dir.display()))
@@ -322,21 +446,17 @@ fn run_study(
     Ok(())
 }
 
-fn summary(
-    loaded: &LoadedCase,
-    sim: &Simulation,
-    report: &RunReport,
-    status: &str,
-    error: Option<&str>,
-    wall: f64,
-) -> serde_json::Value {
+fn summary(loaded: &LoadedCase, sim: &Simulation, ended: &Ended, wall: f64) -> serde_json::Value {
     let c = sim.catenary();
+    let report = &ended.report;
     json!({
         "program": "riserdyn",
         "version": env!("CARGO_PKG_VERSION"),
-        "status": status,
-        "error": error,
+        "status": ended.status.name(),
+        "error": ended.error,
         "warnings": sim.warnings(),
+        "case_origin": loaded.origin,
+        "overrides": loaded.overrides,
         "case": loaded.resolved,
         "elements": sim.system().elements(),
         "wall_time_s": wall,
@@ -348,6 +468,11 @@ fn summary(
         "outputs": report.outputs,
         "end_time_s": report.end_time,
         "time_step_s": report.time_step,
+        "timeseries_columns": riserdyn_io::results::csv::COLUMNS
+            .iter()
+            .zip(riserdyn_io::results::csv::UNITS)
+            .map(|(name, unit)| json!({"name": name, "unit": unit}))
+            .collect::<Vec<_>>(),
         "initial_catenary": {
             "horizontal_tension_n": c.horizontal_tension(),
             "top_tension_n": c.top_tension(),

@@ -2101,6 +2101,7 @@ set = ["contents.slug_wavelength=2.44", "seabed.depth=555"]
                         ..Default::default()
                     },
                     error: (i == 2).then(|| "a synthetic failure".to_string()),
+                    interrupted: false,
                     warnings: vec!["a synthetic warning".into()],
                     wall_time: 0.5,
                     arc_length_node: arc,
@@ -2114,6 +2115,7 @@ set = ["contents.slug_wavelength=2.44", "seabed.depth=555"]
             title: study.title.clone(),
             start_up: study.start_up,
             cases,
+            interrupted: false,
             wall_time: 1.5,
             jobs: 2,
         };

@@ -6,7 +6,7 @@
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
@@ -15,7 +15,7 @@ use riserdyn::model::{Case, Contents, SlugModel};
 use riserdyn::output::{RecordError, Recorder, Sample};
 use riserdyn::post::collect::{Collector, Tee};
 use riserdyn::{RunReport, Simulation};
-use riserdyn_io::results::{ResultsLayout, ResultsWriter};
+use riserdyn_io::results::ResultsWriter;
 use riserdyn_io::study::{Study, StudyCase};
 
 /// What one case of a study produced.
@@ -37,6 +37,8 @@ pub struct CaseOutcome {
     pub report: RunReport,
     /// The error that stopped the run early, if any.
     pub error: Option<String>,
+    /// Whether a stop signal ended the run early.
+    pub interrupted: bool,
     /// Warnings of the simulation.
     pub warnings: Vec<String>,
     /// Wall time of the run, s.
@@ -59,8 +61,10 @@ pub struct StudyOutcome {
     pub title: String,
     /// Start-up time excluded from statistics and spectra, s.
     pub start_up: f64,
-    /// The cases, in study order.
+    /// The cases, in study order (those run, when interrupted).
     pub cases: Vec<CaseOutcome>,
+    /// Whether a stop signal cut the study short.
+    pub interrupted: bool,
     /// Wall time of the whole study, s.
     pub wall_time: f64,
     /// Threads used.
@@ -109,18 +113,15 @@ impl Recorder for Progress<'_> {
 
 fn run_case(
     c: &StudyCase,
+    sim: &Simulation,
     dir: &Path,
     study: &Study,
     bar: &ProgressBar,
+    stop: &AtomicBool,
 ) -> Result<CaseOutcome, String> {
     let (start_up, snapshots) = (study.start_up, &study.snapshots);
     let case = &c.loaded.case;
-    let sim = Simulation::new(case).map_err(|e| format!("case {}: {e}", c.name))?;
-    let layout = ResultsLayout {
-        case_name: case.name.clone(),
-        arc_length_node: sim.arc_lengths(),
-        planned_records: sim.output_times().len(),
-    };
+    let layout = crate::layout_of(&c.loaded, sim);
     let create = if study.fields {
         ResultsWriter::create
     } else {
@@ -131,25 +132,11 @@ fn run_case(
     let collector = Collector::new(case.riser.element_count(), start_up, snapshots.to_vec());
     let mut recorder = Tee(Tee(writer, collector), Progress { bar, last: 0.0 });
     let start = Instant::now();
-    let outcome = sim.run(&mut recorder);
+    let outcome = sim.run_until(&mut recorder, stop);
     let wall_time = start.elapsed().as_secs_f64();
     let Tee(Tee(writer, collected), _) = recorder;
-    let (report, error) = match outcome {
-        Ok(r) => (r, None),
-        Err(f) => (f.report, Some(f.error.to_string())),
-    };
-    let summary = crate::summary(
-        &c.loaded,
-        &sim,
-        &report,
-        if error.is_some() {
-            "failed"
-        } else {
-            "completed"
-        },
-        error.as_deref(),
-        wall_time,
-    );
+    let ended = crate::Ended::of(&outcome);
+    let summary = crate::summary(&c.loaded, sim, &ended, wall_time);
     writer
         .finish(&summary)
         .map_err(|e| format!("case {}: {e}", c.name))?;
@@ -160,28 +147,74 @@ fn run_case(
         forcing: forcing_frequencies(case),
         case: case.clone(),
         collected,
-        report,
-        error,
+        report: ended.report,
+        error: ended.error,
+        interrupted: ended.status == crate::Status::Interrupted,
         warnings: sim.warnings().to_vec(),
         wall_time,
         arc_length_node: sim.arc_lengths(),
         laid_length: sim.catenary().laid_length(),
-        modal: if study.modes > 0 {
-            crate::modes_cmd::analyse(&sim, study.modes)
+        modal: if study.modes > 0 && ended.status != crate::Status::Interrupted {
+            crate::modes_cmd::analyse(sim, study.modes)
         } else {
             Err("not asked for (modes = 0 in the study file)".into())
         },
     })
 }
 
+/// Why a study did not run to its end.
+#[derive(Debug)]
+pub enum StudyFailure {
+    /// A case is invalid or has no initial shape, or the study is too large to run
+    /// (exit 2).
+    Refused(String),
+    /// A case's results could not be written, or the threads not started (exit 1).
+    Failed(String),
+}
+
 /// Runs every case of `study` on `jobs` threads, writing `out/<case>/`; shows progress
-/// on stderr when it is a terminal.
+/// on stderr when it is a terminal. Every case is set up (and its cost checked by
+/// [`resources::check`](crate::resources::check)) before the first runs. When `stop`
+/// turns true, the running cases stop at their next output time with their files
+/// finished, and the cases not yet started are left out of the outcome.
 pub fn run_study(
     study: &Study,
     out: &Path,
     jobs: usize,
     quiet: bool,
-) -> Result<StudyOutcome, String> {
+    force: bool,
+    stop: &AtomicBool,
+) -> Result<StudyOutcome, StudyFailure> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .build()
+        .map_err(|e| StudyFailure::Failed(e.to_string()))?;
+    let sims: Vec<Simulation> = pool
+        .install(|| {
+            study
+                .cases
+                .par_iter()
+                .map(|c| {
+                    Simulation::new(&c.loaded.case).map_err(|e| format!("case {}: {e}", c.name))
+                })
+                .collect::<Result<Vec<_>, _>>()
+        })
+        .map_err(StudyFailure::Refused)?;
+    let layouts: Vec<_> = study
+        .cases
+        .iter()
+        .zip(&sims)
+        .map(|(c, sim)| crate::layout_of(&c.loaded, sim))
+        .collect();
+    let planned: Vec<_> = study
+        .cases
+        .iter()
+        .zip(&sims)
+        .zip(&layouts)
+        .map(|((c, sim), layout)| crate::planned(&c.loaded, sim, layout, study.fields))
+        .collect();
+    crate::resources::check(&planned, out, force).map_err(StudyFailure::Refused)?;
+
     let total_ms: u64 = study
         .cases
         .iter()
@@ -202,32 +235,37 @@ pub fn run_study(
     let n = study.cases.len();
     let message = |done: usize, running: usize| format!("{done}/{n} cases done, {running} running");
     bar.set_message(message(0, 0));
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs)
-        .build()
-        .map_err(|e| e.to_string())?;
     let start = Instant::now();
-    let results: Vec<Result<CaseOutcome, String>> = pool.install(|| {
+    let results: Vec<Option<Result<CaseOutcome, String>>> = pool.install(|| {
         study
             .cases
             .par_iter()
-            .map(|c| {
+            .zip(&sims)
+            .map(|(c, sim)| {
+                if stop.load(Ordering::SeqCst) {
+                    return None;
+                }
                 let r = running.fetch_add(1, Ordering::SeqCst) + 1;
                 bar.set_message(message(done.load(Ordering::SeqCst), r));
-                let outcome = run_case(c, out, study, &bar);
+                let outcome = run_case(c, sim, out, study, &bar, stop);
                 let r = running.fetch_sub(1, Ordering::SeqCst) - 1;
                 let d = done.fetch_add(1, Ordering::SeqCst) + 1;
                 bar.set_message(message(d, r));
-                outcome
+                Some(outcome)
             })
             .collect()
     });
     bar.finish_and_clear();
-    let cases = results.into_iter().collect::<Result<Vec<_>, _>>()?;
+    let cases = results
+        .into_iter()
+        .flatten()
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(StudyFailure::Failed)?;
     Ok(StudyOutcome {
         name: study.name.clone(),
         title: study.title.clone(),
         start_up: study.start_up,
+        interrupted: cases.len() < n || cases.iter().any(|c| c.interrupted),
         cases,
         wall_time: start.elapsed().as_secs_f64(),
         jobs,

@@ -121,6 +121,10 @@ pub struct LoadedCase {
     /// `contents.inclination_min` and `contents.inclination_max` when they come from the
     /// initial shape. `[contents]` has only the keys of its model.
     pub resolved: serde_json::Value,
+    /// Where the text came from (a file's path, "default case"), as given to the loader.
+    pub origin: String,
+    /// The `KEY=VALUE` overrides applied, in order.
+    pub overrides: Vec<String>,
 }
 
 /// The embedded default case, the paper's riser (`cases/default.toml`); also the
@@ -144,6 +148,7 @@ pub fn load_case_str(
     origin: &str,
     overrides: &[String],
 ) -> Result<LoadedCase, CaseError> {
+    let given = overrides.to_vec();
     let overrides = overrides
         .iter()
         .map(|o| Override::parse(o))
@@ -176,7 +181,12 @@ pub fn load_case_str(
         Ok(case) => {
             let resolved = serde_json::to_value(RawCase::resolved(&case))
                 .expect("a resolved case serialises to JSON");
-            Ok(LoadedCase { case, resolved })
+            Ok(LoadedCase {
+                case,
+                resolved,
+                origin: origin.to_string(),
+                overrides: given,
+            })
         }
         Err(mut problems) => {
             for p in &mut problems {
@@ -2314,7 +2324,11 @@ output_interval = 0.1
         for contents in variants {
             let loaded = load(&text, contents).unwrap();
             let again = load(&resolved_case_toml(&loaded), &[]).unwrap();
-            assert_eq!(again, loaded, "{contents:?}");
+            assert_eq!(
+                (&again.case, &again.resolved),
+                (&loaded.case, &loaded.resolved),
+                "{contents:?}"
+            );
         }
         let loaded = load(default_case_text(), &[]).unwrap();
         let again = load(&resolved_case_toml(&loaded), &[]).unwrap();

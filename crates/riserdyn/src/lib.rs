@@ -29,5 +29,5 @@ pub mod stiffness;
 mod trig;
 pub mod vec2;
 
-pub use simulation::{RunFailure, RunReport, Simulation, SimulationError};
+pub use simulation::{RunEstimate, RunFailure, RunReport, Simulation, SimulationError};
 pub use vec2::Vec2;

@@ -7,6 +7,8 @@
 //! (metres) rather than on the coordinates (kilometres). The pins follow their
 //! prescribed paths; each node obeys M_i a_i = F_i with its 2×2 mass matrix (eq. 9).
 
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use crate::assembly::{RiserSystem, Workspace};
 use crate::banded::BandMatrix;
 use crate::catenary::{Catenary, CatenaryError, CatenaryProblem};
@@ -51,6 +53,12 @@ pub enum SimulationError {
     /// The recorder failed (e.g. a full disk).
     #[error("writing results failed: {0}")]
     Recorder(RecordError),
+    /// The caller asked the run to stop (see [`Simulation::run_until`]).
+    #[error("interrupted after t = {time} s")]
+    Interrupted {
+        /// The last output time recorded, s.
+        time: f64,
+    },
 }
 
 /// What a run did.
@@ -105,6 +113,48 @@ impl Stepper {
             Stepper::Explicit(i) => i.statistics(),
             Stepper::Implicit(i) => i.statistics(),
         }
+    }
+}
+
+/// What a run will cost, estimated from the case before it starts
+/// ([`Simulation::estimate`]): for front ends to refuse what cannot finish, or to say
+/// what it will take.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunEstimate {
+    /// Integration steps: the fixed step's count, or for Dormand–Prince the count its
+    /// stability limit allows at the least.
+    pub steps: f64,
+    /// Force evaluations, those at the output times included.
+    pub force_evaluations: f64,
+    /// Output samples, t = 0 included.
+    pub outputs: u64,
+    /// Elements of the mesh.
+    pub elements: usize,
+    /// Memory the run holds while it goes (state, workspace, Newton matrix), bytes.
+    pub memory_bytes: f64,
+}
+
+impl RunEstimate {
+    /// Force evaluations times elements: the work of a run, in element evaluations
+    /// (one costs about 0.1-0.3 µs of one core, solves included).
+    pub fn element_evaluations(&self) -> f64 {
+        self.force_evaluations * self.elements as f64
+    }
+}
+
+/// Memory a run holds per element, bytes: the workspace (about 40 numbers), the state
+/// and the integrator's copies of it (about 30), and the band Newton matrix and its
+/// factors (about 100), with a margin; measured at 100,000 elements as about 1 kB.
+const MEMORY_PER_ELEMENT: f64 = 2048.0;
+
+/// Force evaluations per step of each integrator: RK4's four stages; Dormand–Prince's
+/// six (first same as last); generalised-α's Newton iterations, 1.1-1.7 a step as
+/// measured (bench/implicit_speed.py), taken as 2.
+fn evaluations_per_step(integrator: &IntegratorChoice) -> f64 {
+    match integrator {
+        IntegratorChoice::Rk4 { .. } => 4.0,
+        IntegratorChoice::DormandPrince { .. } => 6.0,
+        IntegratorChoice::GeneralizedAlpha { .. } => 2.0,
     }
 }
 
@@ -395,14 +445,59 @@ pub fn default_implicit_step(case: &Case) -> f64 {
 }
 
 /// Output times k Δ up to the duration, plus the duration itself when it is not a
-/// multiple of Δ.
-pub fn output_times(duration: f64, interval: f64) -> Vec<f64> {
-    let count = (duration / interval * (1.0 + 1e-12)).floor() as usize;
-    let mut times: Vec<f64> = (0..=count).map(|k| k as f64 * interval).collect();
-    if duration - times[count] > 1e-9 * interval {
-        times.push(duration);
+/// multiple of Δ, generated one at a time (a long run with a short interval must not
+/// hold them all).
+#[derive(Clone, Debug)]
+pub struct OutputTimes {
+    duration: f64,
+    interval: f64,
+    /// Index of the last multiple of Δ within the duration.
+    last: u64,
+    /// Index of the next multiple of Δ to give.
+    next: u64,
+    /// Whether the duration itself is still to come after the multiples.
+    tail: bool,
+}
+
+impl OutputTimes {
+    /// The output times of a run of `duration` s sampled every `interval` s (both
+    /// positive and finite).
+    pub fn new(duration: f64, interval: f64) -> Self {
+        let last = (duration / interval * (1.0 + 1e-12)).floor() as u64;
+        let tail = duration - last as f64 * interval > 1e-9 * interval;
+        Self {
+            duration,
+            interval,
+            last,
+            next: 0,
+            tail,
+        }
     }
-    times
+
+    /// How many times there are in all, t = 0 included (without generating them, unlike
+    /// [`Iterator::count`]).
+    pub fn total(&self) -> u64 {
+        self.last
+            .saturating_add(1)
+            .saturating_add(u64::from(self.tail))
+    }
+}
+
+impl Iterator for OutputTimes {
+    type Item = f64;
+
+    fn next(&mut self) -> Option<f64> {
+        if self.next <= self.last {
+            let t = self.next as f64 * self.interval;
+            self.next += 1;
+            Some(t)
+        } else if self.tail {
+            self.tail = false;
+            Some(self.duration)
+        } else {
+            None
+        }
+    }
 }
 
 impl Simulation {
@@ -545,9 +640,9 @@ impl Simulation {
         self.case.riser.node_arc_lengths()
     }
 
-    /// The output times, s.
-    pub fn output_times(&self) -> Vec<f64> {
-        output_times(
+    /// The output times, s, one at a time.
+    pub fn output_times(&self) -> OutputTimes {
+        OutputTimes::new(
             self.case.simulation.duration,
             self.case.simulation.output_interval,
         )
@@ -580,9 +675,43 @@ impl Simulation {
         }
     }
 
+    /// The cost of running the case ([`RunEstimate`]), without running it.
+    pub fn estimate(&self) -> RunEstimate {
+        let sim = &self.case.simulation;
+        let step = self.fixed_time_step().unwrap_or_else(|| {
+            stable_step(
+                self.system.max_frequency_bound(),
+                self.system.damping_ratio_max(),
+            )
+        });
+        let steps = (sim.duration / step).ceil();
+        let outputs = self.output_times().total();
+        let elements = self.system.elements();
+        RunEstimate {
+            steps,
+            force_evaluations: steps * evaluations_per_step(&sim.integrator) + outputs as f64,
+            outputs,
+            elements,
+            memory_bytes: MEMORY_PER_ELEMENT * elements as f64,
+        }
+    }
+
     /// Runs the simulation, streaming every output sample (the first at t = 0) to
     /// `recorder`. On divergence the recorder keeps every sample computed before it.
     pub fn run(&self, recorder: &mut dyn Recorder) -> Result<RunReport, RunFailure> {
+        self.run_until(recorder, &AtomicBool::new(false))
+    }
+
+    /// As [`run`](Self::run), stopping with [`SimulationError::Interrupted`] at the first
+    /// output time after `stop` becomes true (a signal handler's flag, a GUI's cancel
+    /// button): every sample up to that time has been recorded, so the caller can
+    /// finish its files. The flag is read once per output time, so the stop comes
+    /// within one output interval of simulated time.
+    pub fn run_until(
+        &self,
+        recorder: &mut dyn Recorder,
+        stop: &AtomicBool,
+    ) -> Result<RunReport, RunFailure> {
         let n = self.system.elements();
         let mut ode = RiserOde {
             system: &self.system,
@@ -640,8 +769,15 @@ impl Simulation {
             },
         };
         for t in self.output_times() {
+            if report.outputs > 0 && stop.load(Ordering::Relaxed) {
+                let error = SimulationError::Interrupted {
+                    time: report.end_time,
+                };
+                let statistics = counted(&integrator, output_evaluations);
+                return Err(fail(error, &report, statistics));
+            }
             if let Err(e) = integrator.advance_to(&mut ode, t) {
-                let error = self.diverged(&e);
+                let error = self.diverged(&e, &mut ode, &integrator, report.end_time);
                 return Err(fail(
                     error,
                     &report,
@@ -684,14 +820,61 @@ impl Simulation {
         }
     }
 
-    fn diverged(&self, e: &IntegrationError) -> SimulationError {
+    /// The divergence `e`, located where the last recorded state (at `last_output`, s,
+    /// finite) moved the most: the free node of the largest speed. Once a state is
+    /// non-finite every component is (the Newton solve and the stage sums mix them),
+    /// so the integrator's first non-finite component says nothing about where.
+    fn diverged(
+        &self,
+        e: &IntegrationError,
+        ode: &mut RiserOde<'_>,
+        integrator: &Stepper,
+        last_output: f64,
+    ) -> SimulationError {
         let n = self.system.elements();
-        let half = 2 * (n - 1);
+        ode.evaluate(last_output, integrator.state());
+        let (node, speed) =
+            (1..n)
+                .map(|i| (i, ode.vel[i].norm()))
+                .fold(
+                    (1, f64::NEG_INFINITY),
+                    |best, c| if c.1 > best.1 { c } else { best },
+                );
+        let (element, stretch) = ode
+            .ws
+            .length
+            .iter()
+            .zip(self.system.unstretched())
+            .map(|(&l, &l0)| l / l0 - 1.0)
+            .enumerate()
+            .fold((0, 0.0_f64), |best, (j, e)| {
+                if e.abs() > best.1.abs() {
+                    (j, e)
+                } else {
+                    best
+                }
+            });
+        let cause = match e {
+            IntegrationError::NonFinite { time, .. } => {
+                format!("the solution became non-finite after t = {time} s")
+            }
+            IntegrationError::NewtonFailed { time, step, .. } => format!(
+                "Newton's iteration did not converge at t = {time} s even with a step of {step:e} s"
+            ),
+            IntegrationError::StepSizeTooSmall { time, step, .. } => {
+                format!("the step size collapsed to {step:e} s at t = {time} s")
+            }
+        };
         SimulationError::Diverged {
             time: e.time(),
-            node: (e.index() % half) / 2 + 1,
+            node,
             nodes: n + 1,
-            detail: e.to_string(),
+            detail: format!(
+                "{cause}; at the last output time, t = {last_output} s, node {node} moved fastest \
+                 ({speed:.3e} m/s) and element {element} (nodes {element}-{}) was the most \
+                 strained (strain {stretch:.3e})",
+                element + 1
+            ),
         }
     }
 

@@ -68,7 +68,7 @@ fn element_ratio_and_its_material_coefficient_give_the_same_forces() {
 /// logarithmic decrement of the midpoint's displacement over five periods, and the
 /// mode's circular frequency ω_1 = 2 sqrt(k/m) sin(π / 2N) (the lumped chain's).
 fn decay(elements: usize, damping: AxialDamping) -> (f64, f64) {
-    assert!(elements % 2 == 0);
+    assert!(elements.is_multiple_of(2));
     let (case, rest) = taut_bar(elements, damping);
     let system = RiserSystem::new(&case, &rest);
     let (l, m_l) = (

@@ -1,7 +1,8 @@
 //! A file that appears under its final name only once it is complete.
 //!
 //! [`AtomicFile`] writes to a temporary name in the same directory
-//! (`dir/.NAME.partial`) through a [`BufWriter`]; [`AtomicFile::commit`] flushes,
+//! (`dir/.NAME.partial`, or a name of the caller's on the same file system) through a
+//! [`BufWriter`]; [`AtomicFile::commit`] flushes,
 //! fsyncs and renames it to `dir/NAME`. Dropped without a commit (an error, a panic,
 //! a crash), the temporary stays where it is and nothing is ever written under the
 //! final name, so a half-written file can never pass for a result. The rename is
@@ -52,7 +53,14 @@ impl AtomicFile {
                 format!("{}: not a file name", final_path.display()),
             ));
         }
-        let temp_path = partial_path(final_path);
+        Self::create_as(final_path, &partial_path(final_path))
+    }
+
+    /// Creates (or truncates) `temp_path`, which becomes `final_path` on commit: a
+    /// staging directory's file (the two must be on one file system for the rename
+    /// to be atomic, e.g. a hidden directory next to `final_path`).
+    pub fn create_as(final_path: &Path, temp_path: &Path) -> io::Result<Self> {
+        let temp_path = temp_path.to_path_buf();
         let file = File::create(&temp_path).map_err(|e| with_path(&temp_path, e))?;
         Ok(Self {
             final_path: final_path.to_path_buf(),

@@ -8,7 +8,6 @@
 
 use std::fmt::Write as _;
 use std::io::{self, Write};
-use std::path::Path;
 
 use riserdyn::output::Sample;
 
@@ -29,6 +28,10 @@ pub const COLUMNS: [&str; 9] = [
     "bottom_reaction_x",
     "bottom_reaction_y",
 ];
+
+/// The unit of each column of [`COLUMNS`], SI (summary.json lists both as
+/// `timeseries_columns`).
+pub const UNITS: [&str; 9] = ["s", "N", "N", "N", "N", "N", "N", "N", "N"];
 
 /// Appends `x` in the shortest form that parses back to the same `f64`: plain decimal
 /// (`{}`) for 0 and 1e-5 <= |x| < 1e16, exponent form (`{:e}`, e.g. `1.5e-7`)
@@ -54,10 +57,9 @@ pub struct TimeSeriesCsv {
 }
 
 impl TimeSeriesCsv {
-    /// Starts the file `path` (written as `.NAME.partial` until [`finish`](Self::finish))
-    /// with its header row.
-    pub fn create(path: &Path) -> io::Result<Self> {
-        let mut file = AtomicFile::create(path)?;
+    /// Starts `file` (under its temporary name until [`finish`](Self::finish)) with the
+    /// header row.
+    pub fn create(mut file: AtomicFile) -> io::Result<Self> {
         let header = COLUMNS.join(",") + "\n";
         file.write_all(header.as_bytes())
             .map_err(|e| with_path(file.temp_path(), e))?;

@@ -8,16 +8,26 @@
 //!   time, NetCDF with `time` as record dimension ([`netcdf`]);
 //! - `summary.json`: the caller's summary of the run ([`summary`]), written last.
 //!
-//! Each file is written under a temporary name (`.NAME.partial`) and renamed only
-//! when complete ([`atomic`]): a run that crashes or is killed leaves partial files,
-//! never a truncated file under a final name. A run that stops early but is still
-//! [`finish`](ResultsWriter::finish)ed (say the solution diverged) gets complete,
-//! valid files holding the records computed up to the stop. `summary.json` is
-//! written after the other two are in place, so its presence means the run's files
-//! are complete.
+//! # Nothing lost, nothing mixed
+//!
+//! - One run at a time per directory: the writer holds an advisory lock
+//!   ([`lock::DirectoryLock`]) from [`create`](ResultsWriter::create) until it is
+//!   dropped; a second run into the same directory is refused, naming the first.
+//! - The files are written into a staging directory, `DIR/.partial/`, and moved into
+//!   `DIR` only by [`finish`](ResultsWriter::finish): until then the directory's
+//!   earlier results stay as they were, so a run that fails to write (a full disk),
+//!   crashes or is killed leaves them intact, with its own partial files in
+//!   `DIR/.partial/` until the next run into `DIR`. A run that stops early but is
+//!   still finished (it diverged, or it was interrupted) gets complete, valid files
+//!   holding the records computed up to the stop.
+//! - `finish` removes the old `summary.json` first and writes the new one last, so a
+//!   `summary.json` in `DIR` means every other file there belongs to its run.
+//! - While records are written, `fields.nc`'s header counts them every two seconds
+//!   ([`netcdf`]), so even the partial file of a killed run opens with them.
 
 pub mod atomic;
 pub mod csv;
+pub mod lock;
 pub mod netcdf;
 pub mod summary;
 
@@ -26,8 +36,13 @@ use std::path::{Path, PathBuf};
 
 use riserdyn::output::{RecordError, Recorder, Sample};
 
+use self::atomic::{with_path, AtomicFile};
 use self::csv::TimeSeriesCsv;
+use self::lock::DirectoryLock;
 use self::netcdf::FieldsNetcdf;
+
+/// Name of the staging directory inside a results directory.
+pub const STAGING_DIR: &str = ".partial";
 
 /// What a results directory holds, known before the run starts.
 #[derive(Clone, Debug, PartialEq)]
@@ -43,58 +58,111 @@ pub struct ResultsLayout {
     pub planned_records: usize,
 }
 
+impl ResultsLayout {
+    /// Bytes the run's files will take on disk (within a few kB: headers, summary),
+    /// `fields.nc` included or not.
+    pub fn estimated_bytes(&self, with_fields: bool) -> u64 {
+        let nodes = self.arc_length_node.len() as u64;
+        let records = self.planned_records as u64;
+        // NetCDF: a record of time, 3 node and 5 element variables, f64; the fixed
+        // part: the arc lengths and a header of a few kB.
+        let fields = if with_fields {
+            let record = 8 * (1 + 3 * nodes + 5 * nodes.saturating_sub(1));
+            record.saturating_mul(records) + 16 * nodes + 8192
+        } else {
+            0
+        };
+        // CSV: nine numbers of at most 24 characters and their separators a row.
+        let csv = 9 * 25 * records + 256;
+        fields.saturating_add(csv).saturating_add(16384)
+    }
+}
+
+/// Space available to this user on the file system that holds `path` (or would hold
+/// it: the nearest existing ancestor is asked), bytes.
+pub fn available_space(path: &Path) -> io::Result<u64> {
+    let mut probe = path;
+    loop {
+        if probe.exists() {
+            return fs4::available_space(probe).map_err(|e| with_path(probe, e));
+        }
+        match probe.parent() {
+            Some(p) if !p.as_os_str().is_empty() => probe = p,
+            _ => return fs4::available_space(".").map_err(|e| with_path(Path::new("."), e)),
+        }
+    }
+}
+
 /// Writes the CSV time series and the NetCDF fields of one results directory, then
 /// the summary (see the module doc).
 #[derive(Debug)]
 pub struct ResultsWriter {
     dir: PathBuf,
+    staging: PathBuf,
     csv: TimeSeriesCsv,
     /// `None` when the caller asked for the time series only ([`ResultsWriter::create_without_fields`]).
     fields: Option<FieldsNetcdf>,
     nodes: usize,
     last_time: Option<f64>,
-    failed: bool,
+    /// The first write error, whole (path and the operating system's reason).
+    failure: Option<String>,
+    /// Held until the writer is dropped, after `finish` has moved the files.
+    lock: DirectoryLock,
 }
 
 impl ResultsWriter {
-    /// Creates `dir` if missing and starts its results files (as `.NAME.partial`).
-    /// Results files of an earlier run in `dir` (`summary.json`, `fields.nc`,
-    /// `timeseries.csv`) are removed first, so the directory never mixes two runs.
+    /// Creates `dir` if missing, takes its lock and starts the results files in its
+    /// staging directory (see the module doc). Earlier results in `dir` are left
+    /// alone until [`finish`](Self::finish). Errors: `dir` is a file
+    /// ([`io::ErrorKind::InvalidInput`]), another run holds it
+    /// ([`io::ErrorKind::ResourceBusy`]), or the file system's own.
     pub fn create(dir: &Path, layout: &ResultsLayout) -> io::Result<Self> {
         Self::start(dir, layout, true)
     }
 
     /// As [`create`](Self::create), without `fields.nc`: the time series and the
     /// summary only (a study's sweep, whose report needs no fields, would otherwise
-    /// write N × nodes × records numbers per case).
+    /// write N × nodes × records numbers per case). A `fields.nc` of an earlier run
+    /// is removed on `finish`, so the directory never mixes two runs.
     pub fn create_without_fields(dir: &Path, layout: &ResultsLayout) -> io::Result<Self> {
         Self::start(dir, layout, false)
     }
 
     fn start(dir: &Path, layout: &ResultsLayout, with_fields: bool) -> io::Result<Self> {
-        std::fs::create_dir_all(dir).map_err(|e| atomic::with_path(dir, e))?;
-        for name in [summary::FILE_NAME, netcdf::FILE_NAME, csv::FILE_NAME] {
-            let path = dir.join(name);
-            match std::fs::remove_file(&path) {
-                Err(e) if e.kind() != io::ErrorKind::NotFound => {
-                    return Err(atomic::with_path(&path, e))
-                }
-                _ => {}
-            }
+        if dir.exists() && !dir.is_dir() {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidInput,
+                format!(
+                    "{} exists and is not a directory; name a directory for the results",
+                    dir.display()
+                ),
+            ));
         }
+        std::fs::create_dir_all(dir).map_err(|e| with_path(dir, e))?;
+        let lock = DirectoryLock::acquire(dir)?;
+        let staging = dir.join(STAGING_DIR);
+        // What is there is a dead run's: the lock says no live one writes here.
+        match std::fs::remove_dir_all(&staging) {
+            Err(e) if e.kind() != io::ErrorKind::NotFound => return Err(with_path(&staging, e)),
+            _ => {}
+        }
+        std::fs::create_dir(&staging).map_err(|e| with_path(&staging, e))?;
+        let staged = |name: &str| AtomicFile::create_as(&dir.join(name), &staging.join(name));
         let fields = if with_fields {
-            Some(FieldsNetcdf::create(&dir.join(netcdf::FILE_NAME), layout)?)
+            Some(FieldsNetcdf::create(staged(netcdf::FILE_NAME)?, layout)?)
         } else {
             None
         };
-        let csv = TimeSeriesCsv::create(&dir.join(csv::FILE_NAME))?;
+        let csv = TimeSeriesCsv::create(staged(csv::FILE_NAME)?)?;
         Ok(Self {
             dir: dir.to_path_buf(),
+            staging,
             csv,
             fields,
             nodes: layout.arc_length_node.len(),
             last_time: None,
-            failed: false,
+            failure: None,
+            lock,
         })
     }
 
@@ -108,28 +176,47 @@ impl ResultsWriter {
         self.csv.rows()
     }
 
-    /// Commits `timeseries.csv`, then `fields.nc`, then writes `summary.json`.
-    /// Fails, leaving the partial files, if an earlier [`record`](Recorder::record)
-    /// failed while writing.
+    /// Moves the run's files into the directory: removes the earlier `summary.json`
+    /// (and a `fields.nc` this run does not write), commits `timeseries.csv` and
+    /// `fields.nc`, writes `summary.json`, removes the staging directory. Fails,
+    /// leaving the earlier results and the staged files, if a
+    /// [`record`](Recorder::record) failed while writing.
     pub fn finish(self, summary: &serde_json::Value) -> io::Result<()> {
-        if self.failed {
+        if let Some(failure) = &self.failure {
             return Err(io::Error::other(format!(
-                "{}: an earlier write failed, results left incomplete",
-                self.dir.display()
+                "writing results failed ({failure}); the earlier results in {} are kept, \
+                 this run's partial files are in {}",
+                self.dir.display(),
+                self.staging.display()
             )));
+        }
+        let remove = |name: &str| {
+            let path = self.dir.join(name);
+            match std::fs::remove_file(&path) {
+                Err(e) if e.kind() != io::ErrorKind::NotFound => Err(with_path(&path, e)),
+                _ => Ok(()),
+            }
+        };
+        remove(summary::FILE_NAME)?;
+        if self.fields.is_none() {
+            remove(netcdf::FILE_NAME)?;
         }
         self.csv.finish()?;
         if let Some(fields) = self.fields {
             fields.finish()?;
         }
-        summary::write_summary(&self.dir.join(summary::FILE_NAME), summary)
+        let name = summary::FILE_NAME;
+        let file = AtomicFile::create_as(&self.dir.join(name), &self.staging.join(name))?;
+        summary::write_summary_to(file, summary)?;
+        std::fs::remove_dir(&self.staging).map_err(|e| with_path(&self.staging, e))?;
+        drop(self.lock);
+        Ok(())
     }
 
     fn record_io(&mut self, s: &Sample<'_>) -> io::Result<()> {
-        if self.failed {
+        if let Some(failure) = &self.failure {
             return Err(io::Error::other(format!(
-                "{}: an earlier write failed",
-                self.dir.display()
+                "an earlier write failed: {failure}"
             )));
         }
         // Checks first: a rejected sample writes nothing.
@@ -159,7 +246,7 @@ impl ResultsWriter {
                 Ok(())
             }
             Err(e) => {
-                self.failed = true;
+                self.failure = Some(e.to_string());
                 Err(e)
             }
         }

@@ -23,8 +23,10 @@
 //! Every [`write`](FieldsNetcdf::write) appends one record (one output time) and
 //! nothing of it stays in memory; a run that stops early and still calls
 //! [`finish`](FieldsNetcdf::finish) leaves a valid file holding exactly the records
-//! that were computed (no fill values). Until `finish` the file is
-//! `.fields.nc.partial` (see [`AtomicFile`]), whose header says 0 records.
+//! that were computed (no fill values). Until `finish` the file has its temporary
+//! name (see [`AtomicFile`]), and its header's record count is brought up to date
+//! every two seconds of writing, so a killed run's partial file opens with what it
+//! holds but the last seconds.
 //!
 //! How, given `netcdf3` 0.6: its `FileWriter` writes the header (dimensions,
 //! attributes, variable table with their offsets) and the fixed-size variables,
@@ -37,16 +39,17 @@
 //! starting where the fixed-size data ends, `record_size` bytes each); it starts
 //! exactly where `netcdf3`'s writer left the stream after the last fixed-size
 //! variable, checked against `netcdf3`'s own `record_size()`. `netcdf3` cannot
-//! rewrite a file, so on `finish` this module sets the header's `numrecs` (4 bytes
-//! at offset 4, per the NetCDF classic format specification) to the number of
-//! records written.
+//! rewrite a file, so this module sets the header's `numrecs` (4 bytes at offset
+//! 4, per the NetCDF classic format specification) to the number of records written,
+//! every two seconds and on `finish`.
 //!
 //! Memory: the 64 KiB write buffer and one record, whatever the run's length.
 
 use std::cell::RefCell;
 use std::io::{self, Seek, SeekFrom, Write};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::rc::Rc;
+use std::time::{Duration, Instant};
 
 use netcdf3::{DataSet, FileWriter, Version, WriteError};
 use riserdyn::output::Sample;
@@ -61,7 +64,12 @@ pub const FILE_NAME: &str = "fields.nc";
 const NUMRECS_OFFSET: u64 = 4;
 
 /// The largest `numrecs` of CDF-2 (a non-negative 32-bit integer).
-const MAX_RECORDS: usize = i32::MAX as usize;
+pub const MAX_RECORDS: usize = i32::MAX as usize;
+
+/// Wall time between updates of the header's record count while records are written,
+/// so that a run killed outright (`kill -9`, a power cut) leaves a partial file that
+/// opens with all but the last seconds' records.
+const COUNT_INTERVAL: Duration = Duration::from_secs(2);
 
 /// Which fixed dimension a record variable runs along.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -256,12 +264,17 @@ pub struct FieldsNetcdf {
     failed: bool,
     /// One record, big-endian, reused.
     buf: Vec<u8>,
+    /// When the header's record count was last brought up to date.
+    counted_at: Instant,
+    /// Wall time between those updates ([`COUNT_INTERVAL`]; tests shorten it).
+    pub(super) count_interval: Duration,
 }
 
 impl FieldsNetcdf {
-    /// Starts `path` (written as `.NAME.partial` until [`finish`](Self::finish)):
-    /// header and arc lengths, by `netcdf3`. Needs at least two node arc lengths.
-    pub fn create(path: &Path, layout: &ResultsLayout) -> io::Result<Self> {
+    /// Starts `file` (under its temporary name until [`finish`](Self::finish)): header
+    /// and arc lengths, by `netcdf3`. Needs at least two node arc lengths.
+    pub fn create(file: AtomicFile, layout: &ResultsLayout) -> io::Result<Self> {
+        let path = file.temp_path().to_path_buf();
         let nodes = layout.arc_length_node.len();
         if nodes < 2 {
             return Err(io::Error::new(
@@ -279,8 +292,7 @@ impl FieldsNetcdf {
             )
         })?;
 
-        let file = AtomicFile::create(path)?;
-        let temp_path: PathBuf = file.temp_path().to_path_buf();
+        let temp_path = path;
         let out = SharedFile(Rc::new(RefCell::new(Shared { file, error: None })));
 
         let s = &layout.arc_length_node;
@@ -342,6 +354,8 @@ impl FieldsNetcdf {
             records: 0,
             failed: false,
             buf: Vec::with_capacity(record_size),
+            counted_at: Instant::now(),
+            count_interval: COUNT_INTERVAL,
         })
     }
 
@@ -384,6 +398,25 @@ impl FieldsNetcdf {
             return Err(with_path(self.file.temp_path(), e));
         }
         self.records += 1;
+        if self.counted_at.elapsed() >= self.count_interval {
+            if let Err(e) = self.set_record_count() {
+                self.failed = true;
+                return Err(with_path(self.file.temp_path(), e));
+            }
+            self.counted_at = Instant::now();
+        }
+        Ok(())
+    }
+
+    /// Writes the number of records written into the header, after the records
+    /// themselves: the seek to the header flushes the buffered records to the
+    /// operating system first, so the count never exceeds what the file holds.
+    fn set_record_count(&mut self) -> io::Result<()> {
+        let numrecs = u32::try_from(self.records).expect("records <= MAX_RECORDS");
+        let end = self.file.stream_position()?;
+        self.file.seek(SeekFrom::Start(NUMRECS_OFFSET))?;
+        self.file.write_all(&numrecs.to_be_bytes())?;
+        self.file.seek(SeekFrom::Start(end))?;
         Ok(())
     }
 
@@ -402,10 +435,7 @@ impl FieldsNetcdf {
                 temp_path.display()
             )));
         }
-        let numrecs = u32::try_from(self.records).expect("records <= MAX_RECORDS");
-        let f = &mut self.file;
-        f.seek(SeekFrom::Start(NUMRECS_OFFSET))
-            .and_then(|_| f.write_all(&numrecs.to_be_bytes()))
+        self.set_record_count()
             .map_err(|e| with_path(&temp_path, e))?;
         self.file.commit()
     }

@@ -15,7 +15,11 @@ pub const FILE_NAME: &str = "summary.json";
 /// Writes `value` to `path` as pretty JSON with a final newline: under
 /// `.NAME.partial` first, renamed to `path` once complete and synced.
 pub fn write_summary(path: &Path, value: &serde_json::Value) -> io::Result<()> {
-    let mut file = AtomicFile::create(path)?;
+    write_summary_to(AtomicFile::create(path)?, value)
+}
+
+/// Writes `value` into `file` as pretty JSON with a final newline and commits it.
+pub fn write_summary_to(mut file: AtomicFile, value: &serde_json::Value) -> io::Result<()> {
     serde_json::to_writer_pretty(&mut file, value)
         .map_err(io::Error::from)
         .and_then(|()| file.write_all(b"\n"))

@@ -115,12 +115,15 @@ fn assert_no_final_files(dir: &Path) {
 
 fn write_run(dir: &Path, planned: usize, records: usize) -> Vec<Owned> {
     let samples: Vec<Owned> = (0..records).map(Owned::new).collect();
+    let fresh = !dir.join("summary.json").exists();
     let mut w = ResultsWriter::create(dir, &layout(planned)).unwrap();
     for (k, s) in samples.iter().enumerate() {
         w.record(&s.sample()).unwrap();
         assert_eq!(w.records(), k + 1);
     }
-    assert_no_final_files(dir);
+    if fresh {
+        assert_no_final_files(dir);
+    }
     w.finish(&json!({"status": "ok", "steps": 42})).unwrap();
     samples
 }
@@ -236,13 +239,21 @@ fn results_round_trip_csv_netcdf_summary() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary, json!({"status": "ok", "steps": 42}));
 
-    // Only the three final files are left.
+    // Only the three final files are left, and the (released) lock file.
     let mut names: Vec<String> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().file_name().into_string().unwrap())
         .collect();
     names.sort();
-    assert_eq!(names, ["fields.nc", "summary.json", "timeseries.csv"]);
+    assert_eq!(
+        names,
+        [
+            ".riserdyn.lock",
+            "fields.nc",
+            "summary.json",
+            "timeseries.csv"
+        ]
+    );
 }
 
 #[test]
@@ -279,20 +290,54 @@ fn results_dropped_writer_leaves_no_final_file() {
         assert_no_final_files(tmp.path());
     }
     assert_no_final_files(tmp.path());
-    assert!(tmp.path().join(".timeseries.csv.partial").exists());
-    assert!(tmp.path().join(".fields.nc.partial").exists());
+    let staging = tmp.path().join(STAGING_DIR);
+    assert!(staging.join("timeseries.csv").exists());
+    assert!(staging.join("fields.nc").exists());
 }
 
 #[test]
-fn results_create_removes_an_earlier_run() {
+fn results_earlier_run_survives_until_the_new_one_finishes() {
     let tmp = tempfile::tempdir().unwrap();
-    write_run(tmp.path(), 3, 3);
-    let w = ResultsWriter::create(tmp.path(), &layout(3)).unwrap();
-    assert_no_final_files(tmp.path());
-    drop(w);
-    // A new run replaces the partial files of a crashed one.
+    let first = write_run(tmp.path(), 3, 3);
+    let summary = std::fs::read(tmp.path().join("summary.json")).unwrap();
+    // A run that dies (dropped unfinished: a crash, a kill, a failed write) leaves
+    // the complete earlier results as they were.
+    {
+        let mut w = ResultsWriter::create(tmp.path(), &layout(3)).unwrap();
+        w.record(&Owned::new(7).sample()).unwrap();
+    }
+    check_netcdf(tmp.path(), &first, 3);
+    assert_eq!(
+        std::fs::read(tmp.path().join("summary.json")).unwrap(),
+        summary
+    );
+    let csv = std::fs::read_to_string(tmp.path().join("timeseries.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + first.len());
+    // A run that finishes replaces them, and the dead run's staging files go.
     let samples = write_run(tmp.path(), 3, 2);
     check_netcdf(tmp.path(), &samples, 3);
+    assert!(!tmp.path().join(STAGING_DIR).exists());
+}
+
+#[test]
+fn results_second_writer_into_one_directory_is_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let first = ResultsWriter::create(tmp.path(), &layout(3)).unwrap();
+    let e = ResultsWriter::create(tmp.path(), &layout(3)).unwrap_err();
+    assert_eq!(e.kind(), std::io::ErrorKind::ResourceBusy);
+    assert!(e.to_string().contains("pid"), "{e}");
+    drop(first);
+    write_run(tmp.path(), 3, 1);
+}
+
+#[test]
+fn results_directory_that_is_a_file_is_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = tmp.path().join("out");
+    std::fs::write(&file, "not a directory").unwrap();
+    let e = ResultsWriter::create(&file, &layout(3)).unwrap_err();
+    assert_eq!(e.kind(), std::io::ErrorKind::InvalidInput);
+    assert!(e.to_string().contains("is not a directory"), "{e}");
 }
 
 #[test]
@@ -335,17 +380,30 @@ fn results_layout_needs_two_nodes() {
 }
 
 #[test]
-fn results_partial_netcdf_says_zero_records() {
-    // A crash leaves `.fields.nc.partial`, whose header says 0 records: the count
-    // is set on finish only.
+fn results_partial_netcdf_counts_its_records_as_it_goes() {
+    // The header's record count follows the records written (every two seconds in
+    // a run; here at every record), so a killed run's partial file opens with them.
     let tmp = tempfile::tempdir().unwrap();
+    let samples: Vec<Owned> = (0..3).map(Owned::new).collect();
     {
         let mut w = ResultsWriter::create(tmp.path(), &layout(10)).unwrap();
-        w.record(&Owned::new(0).sample()).unwrap();
+        w.record(&samples[0].sample()).unwrap();
+        w.fields.as_mut().unwrap().count_interval = std::time::Duration::ZERO;
+        for s in &samples[1..] {
+            w.record(&s.sample()).unwrap();
+        }
     }
-    let bytes = std::fs::read(tmp.path().join(".fields.nc.partial")).unwrap();
+    let staged = tmp.path().join(STAGING_DIR).join("fields.nc");
+    let bytes = std::fs::read(&staged).unwrap();
     assert_eq!(&bytes[..4], b"CDF\x02");
-    assert_eq!(&bytes[4..8], &[0, 0, 0, 0]);
+    assert_eq!(&bytes[4..8], &[0, 0, 0, 3]);
+    let mut r = FileReader::open(&staged).unwrap();
+    assert_eq!(r.data_set().num_records(), Some(3));
+    let time = r.read_var_f64("time").unwrap();
+    assert_eq!(
+        bits(&time),
+        bits(&[samples[0].time, samples[1].time, samples[2].time])
+    );
 }
 
 #[test]
@@ -412,7 +470,7 @@ fn results_without_fields_write_the_time_series_and_summary_only() {
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
     names.sort();
-    assert_eq!(names, ["summary.json", "timeseries.csv"]);
+    assert_eq!(names, [".riserdyn.lock", "summary.json", "timeseries.csv"]);
     let text = std::fs::read_to_string(dir.join("timeseries.csv")).unwrap();
     assert_eq!(text.lines().count(), 1 + samples.len());
 }

@@ -49,7 +49,7 @@ pub fn amplitude_spectrum(x: &[f64], dt: f64) -> Spectrum {
         .iter()
         .enumerate()
         .map(|(k, c)| {
-            let one_sided = if k == 0 || (n % 2 == 0 && k == n / 2) {
+            let one_sided = if k == 0 || (n.is_multiple_of(2) && k == n / 2) {
                 1.0
             } else {
                 2.0
@@ -105,7 +105,7 @@ pub fn welch_psd(x: &[f64], dt: f64, segment: usize) -> Spectrum {
     let scale = dt / (power * count as f64);
     let last = psd.len() - 1;
     for (k, p) in psd.iter_mut().enumerate() {
-        let one_sided = if k == 0 || (segment % 2 == 0 && k == last) {
+        let one_sided = if k == 0 || (segment.is_multiple_of(2) && k == last) {
             1.0
         } else {
             2.0
