@@ -1,7 +1,8 @@
-//! A recorder wrapper that shows a progress bar (simulated time, rate, ETA) on stderr
+//! A recorder wrapper that shows a progress bar (simulated time, its rate, ETA) on stderr
 //! when stderr is a terminal, and passes every sample on.
 
 use std::io::IsTerminal;
+use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
 use riserdyn::output::{RecordError, Recorder, Sample};
@@ -10,6 +11,10 @@ use riserdyn::output::{RecordError, Recorder, Sample};
 pub struct WithProgress<R> {
     inner: R,
     bar: Option<ProgressBar>,
+    /// Simulated duration, s.
+    duration: f64,
+    /// Wall-clock start of the run.
+    start: Instant,
 }
 
 impl<R: Recorder> WithProgress<R> {
@@ -19,14 +24,17 @@ impl<R: Recorder> WithProgress<R> {
         let bar = (!quiet && std::io::stderr().is_terminal()).then(|| {
             let bar = ProgressBar::new((duration * 1e3).round() as u64);
             bar.set_style(
-                ProgressStyle::with_template(
-                    "{bar:40} t = {msg} s  ({per_sec} simulated ms/s, ETA {eta})",
-                )
-                .expect("valid template"),
+                ProgressStyle::with_template("{bar:40} {msg}, ETA {eta}").expect("valid template"),
             );
+            bar.set_message(format!("t = 0.0 s of {duration} s"));
             bar
         });
-        Self { inner, bar }
+        Self {
+            inner,
+            bar,
+            duration,
+            start: Instant::now(),
+        }
     }
 
     /// Removes the bar and returns the wrapped recorder.
@@ -43,7 +51,16 @@ impl<R: Recorder> Recorder for WithProgress<R> {
         self.inner.record(sample)?;
         if let Some(bar) = &self.bar {
             bar.set_position((sample.time * 1e3).round() as u64);
-            bar.set_message(format!("{:.1}", sample.time));
+            let wall = self.start.elapsed().as_secs_f64();
+            let rate = if wall > 0.0 {
+                format!(", {:.1} s simulated per s", sample.time / wall)
+            } else {
+                String::new()
+            };
+            bar.set_message(format!(
+                "t = {:.1} s of {} s{rate}",
+                sample.time, self.duration
+            ));
         }
         Ok(())
     }

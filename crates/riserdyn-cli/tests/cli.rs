@@ -99,7 +99,7 @@ fn non_positive_length_is_refused() {
         &[
             "riser.length",
             "-1400",
-            "> 0",
+            "(0, 20000] (m)",
             &format!("line {}", line_of("length = 1400.0")),
         ],
     );
@@ -148,7 +148,7 @@ fn bad_sections_are_refused_with_key_value_and_line() {
         &o,
         &[
             &format!(
-                "line {}: riser.sections[1].length = -5: expected a finite number > 0 (m)",
+                "line {}: riser.sections[1].length = -5: expected a number in (0, 20000] (m)",
                 line_after(&text, start, "length = -5.0")
             ),
             &format!(
@@ -414,14 +414,19 @@ fn an_implicit_run_whose_newton_fails_stops_with_time_and_node() {
 
 #[test]
 fn a_diverging_run_stops_with_time_and_node_and_keeps_its_results() {
+    // One Newton iteration to a nanonewton on a 1 s step: the first steps converge
+    // nowhere, and the run stops with what it has (the sample at t = 0).
     let (dir, o, summary) = run_default(&[
         "simulation.duration=20",
-        "simulation.integrator=rk4",
-        "simulation.time_step=0.03",
+        "simulation.newton_iterations=1",
+        "simulation.newton_tolerance=1e-9",
     ]);
     let e = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{e}");
-    assert!(e.contains("diverged at t = ") && e.contains("node"), "{e}");
+    assert!(
+        e.contains("diverged at t = ") && e.contains("moved fastest"),
+        "{e}"
+    );
     let r = dir.path().join("r");
     assert_eq!(summary["status"], "failed");
     assert!(summary["error"].as_str().unwrap().contains("diverged"));
@@ -432,6 +437,30 @@ fn a_diverging_run_stops_with_time_and_node_and_keeps_its_results() {
         - 1;
     assert_eq!(rows as u64, summary["outputs"].as_u64().unwrap());
     assert!(rows >= 1);
+}
+
+#[test]
+fn an_explicit_step_above_the_stability_limit_is_refused_before_the_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = riserdyn(
+        dir.path(),
+        &[
+            "run",
+            "--out",
+            "r",
+            "--set",
+            "simulation.integrator=rk4",
+            "--set",
+            "simulation.time_step=0.03",
+        ],
+    );
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(
+        e.contains("simulation.time_step = 0.03") && e.contains("stability limit"),
+        "{e}"
+    );
+    assert!(!dir.path().join("r").exists());
 }
 
 #[test]

@@ -858,6 +858,14 @@ impl<'t> Locator<'t> {
             }
             key.push_str(field);
             format!("missing; expected {}", expectation(&key))
+        } else if let Some(length) = message
+            .strip_prefix("invalid length ")
+            .and_then(|m| m.split(',').next())
+        {
+            format!(
+                "{length} numbers, the wrong length; expected {}",
+                expectation(&key)
+            )
         } else {
             format!("wrong type; expected {}", expectation(&key))
         };
@@ -995,13 +1003,32 @@ impl RawDamping {
     }
 }
 
+/// Two numbers, `[x, y]` or `[y, u]`: an array of any other length is refused (serde's
+/// `[f64; 2]` would drop a third entry without a word).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(transparent)]
+struct Pair([f64; 2]);
+
+impl<'de> Deserialize<'de> for Pair {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let v = Vec::<f64>::deserialize(d)?;
+        match v[..] {
+            [a, b] => Ok(Pair([a, b])),
+            _ => Err(serde::de::Error::invalid_length(
+                v.len(),
+                &"an array of 2 numbers",
+            )),
+        }
+    }
+}
+
 #[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 struct RawEnds {
     #[serde(skip_serializing_if = "Option::is_none")]
-    bottom: Option<[f64; 2]>,
+    bottom: Option<Pair>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    top: Option<[f64; 2]>,
+    top: Option<Pair>,
     #[serde(skip_serializing_if = "Option::is_none")]
     bottom_motion: Option<RawMotion>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -1012,7 +1039,7 @@ struct RawEnds {
 #[serde(deny_unknown_fields)]
 struct RawMotion {
     #[serde(skip_serializing_if = "Option::is_none")]
-    amplitude: Option<[f64; 2]>,
+    amplitude: Option<Pair>,
     #[serde(skip_serializing_if = "Option::is_none")]
     period: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -1058,7 +1085,7 @@ enum RawTheory {
 #[serde(deny_unknown_fields)]
 struct RawCurrent {
     #[serde(skip_serializing_if = "Option::is_none")]
-    profile: Option<Vec<[f64; 2]>>,
+    profile: Option<Vec<Pair>>,
 }
 
 #[derive(Debug, Default, Deserialize, Serialize)]
@@ -1387,12 +1414,12 @@ impl RawIntegrator {
     }
 }
 
-fn point(p: [f64; 2]) -> Vec2 {
-    Vec2::new(p[0], p[1])
+fn point(Pair([x, y]): Pair) -> Vec2 {
+    Vec2::new(x, y)
 }
 
-fn pair(p: Vec2) -> [f64; 2] {
-    [p.x, p.y]
+fn pair(p: Vec2) -> Pair {
+    Pair([p.x, p.y])
 }
 
 impl RawMotion {
@@ -1584,7 +1611,7 @@ impl RawCase {
                 ramp: Some(w.ramp),
             }),
             current: case.current.as_ref().map(|c| RawCurrent {
-                profile: Some(c.profile.iter().map(|&(y, u)| [y, u]).collect()),
+                profile: Some(c.profile.iter().map(|&(y, u)| Pair([y, u])).collect()),
             }),
             seabed: case.seabed.as_ref().map(|b| RawSeabed {
                 depth: Some(b.depth),
@@ -1628,8 +1655,8 @@ impl Conversion {
         self.required(key, value, f64::NAN)
     }
 
-    fn point(&mut self, key: &str, value: Option<[f64; 2]>) -> Vec2 {
-        point(self.required(key, value, [f64::NAN; 2]))
+    fn point(&mut self, key: &str, value: Option<Pair>) -> Vec2 {
+        point(self.required(key, value, Pair([f64::NAN; 2])))
     }
 
     fn motion(&mut self, key: &str, m: Option<RawMotion>) -> Option<HarmonicMotion> {
@@ -1891,7 +1918,7 @@ impl TryFrom<RawCase> for Case {
             profile: c
                 .required("current.profile", cur.profile, Vec::new())
                 .into_iter()
-                .map(|[y, u]| (y, u))
+                .map(|Pair([y, u])| (y, u))
                 .collect(),
         });
         let seabed = raw.seabed.map(|b| Seabed {
@@ -2661,7 +2688,7 @@ output_interval = 0.1
                 "contents.inclination_min=-0.2",
                 "contents.inclination_max=1.2",
                 "contents.liquid_density=1000",
-                "contents.gas_density=0",
+                "contents.gas_density=1",
                 "contents.velocity=4",
                 "contents.inlet_overpressure=2e6",
                 "contents.roughness=0",
@@ -2674,7 +2701,7 @@ output_interval = 0.1
             c.case.contents,
             Contents::Slug {
                 liquid_density: 1000.0,
-                gas_density: 0.0,
+                gas_density: 1.0,
                 model: SlugModel::Inclination {
                     wavelength_min: 3.0,
                     wavelength_max: 9.0,
@@ -2852,8 +2879,8 @@ output_interval = 0.1
             assert_has(
                 &error(&text, &[]).to_string(),
                 &[&format!(
-                    "test.toml, line {}: contents.slug_wavelength = {}: expected a finite \
-                     number > 0 (m)",
+                    "test.toml, line {}: contents.slug_wavelength = {}: expected a number \
+                     in (0, 20000] (m)",
                     line(&text, "slug_wavelength"),
                     bad.parse::<f64>().unwrap()
                 )],
@@ -2866,15 +2893,15 @@ output_interval = 0.1
             )
             .to_string(),
             &[
-                "override `contents.density=0`: contents.density = 0: expected a finite \
-               number > 0 (kg/m^3)",
+                "override `contents.density=0`: contents.density = 0: expected a number \
+               in (0, 5000] (kg/m^3)",
             ],
         );
         let text = edit("# gas_density = 500.0", "gas_density = -1.0");
         assert_has(
             &error(&text, &[]).to_string(),
             &[&format!(
-                "line {}: contents.gas_density = -1: expected a finite number ≥ 0 (kg/m^3)",
+                "line {}: contents.gas_density = -1: expected a number in [0.1, 1000] (kg/m^3)",
                 line(&text, "gas_density")
             )],
         );
@@ -2922,11 +2949,11 @@ output_interval = 0.1
             &e.to_string(),
             &[
                 &format!(
-                    "line {}: contents.velocity = -6: expected a finite number ≥ 0 (m/s)",
+                    "line {}: contents.velocity = -6: expected a number in [0, 100] (m/s)",
                     line(&text, "velocity")
                 ),
                 &format!(
-                    "line {}: contents.roughness = -1: expected a finite number ≥ 0 (m)",
+                    "line {}: contents.roughness = -1: expected a number in [0, 0.1] (m)",
                     line(&text, "roughness")
                 ),
             ],
@@ -2970,7 +2997,7 @@ output_interval = 0.1
             &error(&text, &[]).to_string(),
             &[
                 &format!("test.toml, line {}", line(&text, "length")),
-                "riser.length = NaN: expected a finite number > 0 (m)",
+                "riser.length = NaN: expected a number in (0, 20000] (m)",
             ],
         );
     }
@@ -3010,7 +3037,7 @@ output_interval = 0.1
             &error(&text, &[]).to_string(),
             &[
                 &format!("line {}", line(&text, "elements")),
-                "riser.elements = 0: expected an integer ≥ 2",
+                "riser.elements = 0: expected an integer in [2, 100000]",
             ],
         );
         let text = edit("elements = 80", "elements = -3");
@@ -3026,7 +3053,7 @@ output_interval = 0.1
             &error(&text, &[]).to_string(),
             &[
                 &format!("line {}", line(&text, "length")),
-                "riser.length = -1400: expected a finite number > 0 (m)",
+                "riser.length = -1400: expected a number in (0, 20000] (m)",
             ],
         );
     }
@@ -3094,7 +3121,7 @@ output_interval = 0.1
             &e.to_string(),
             &[
                 &at("length = 0"),
-                "riser.sections[1].length = 0: expected a finite number > 0 (m)",
+                "riser.sections[1].length = 0: expected a number in (0, 20000] (m)",
                 &at("element_length = 350"),
                 "riser.sections[2].element_length = 350: expected a number > 0 and ≤ the \
                  section's length = 300 (m)",
@@ -3169,7 +3196,7 @@ output_interval = 0.1
             &error(&text, &["riser.damping=material"]).to_string(),
             &[
                 &format!("line {}", line(&text, "axial_damping")),
-                "riser.axial_damping = -1: expected a finite number ≥ 0 (N s)",
+                "riser.axial_damping = -1: expected a number in [0, 1e12] (N s)",
             ],
         );
         assert_has(
@@ -3335,7 +3362,7 @@ output_interval = 0.1
             &error(text, &["riser.length=-5"]).to_string(),
             &[
                 "test.toml: 2 problems",
-                "override `riser.length=-5`: riser.length = -5: expected a finite number > 0 (m)",
+                "override `riser.length=-5`: riser.length = -5: expected a number in (0, 20000] (m)",
                 "override `riser.length=-5`: riser.length = -5: expected more than the distance",
             ],
         );

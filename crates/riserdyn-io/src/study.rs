@@ -418,6 +418,25 @@ pub fn load_study(name_or_path: &str, limit: CaseLimit) -> Result<Study, StudyEr
     load_study_str(&text, &path.display().to_string(), path.parent(), limit)
 }
 
+/// Whether `text` parses as TOML with a case file's sections and none of a study's.
+fn looks_like_a_case(text: &str) -> bool {
+    let Ok(table) = text.parse::<toml::Table>() else {
+        return false;
+    };
+    let case_sections = [
+        "riser",
+        "ends",
+        "sea",
+        "contents",
+        "simulation",
+        "waves",
+        "seabed",
+    ];
+    case_sections.iter().any(|k| table.contains_key(*k))
+        && !table.contains_key("case")
+        && !table.contains_key("sweep")
+}
+
 /// Loads a study from its text; `dir` resolves a relative `base` case file.
 pub fn load_study_str(
     text: &str,
@@ -429,7 +448,18 @@ pub fn load_study_str(
         origin: origin.into(),
         message,
     };
-    let raw: RawStudy = toml::from_str(text).map_err(|e| format(e.to_string()))?;
+    let raw: RawStudy = toml::from_str(text).map_err(|e| {
+        if looks_like_a_case(text) {
+            format(
+                "this is a case file, not a study file (it has case sections such as [riser] \
+                 and no [[case]] or [[sweep]]): run it with `riserdyn run FILE`, or name it as \
+                 a study's `base`"
+                    .into(),
+            )
+        } else {
+            format(e.to_string())
+        }
+    })?;
     if raw.cases.is_empty() && raw.sweeps.is_empty() {
         return Err(format(
             "no [[case]] and no [[sweep]]: a study needs at least one case".into(),

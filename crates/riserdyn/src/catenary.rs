@@ -99,6 +99,15 @@ pub enum CatenaryError {
         /// Distance between the pins, m.
         distance: f64,
     },
+    /// The pins are (almost) one above the other: a slack line would hang vertically,
+    /// folded, which is no catenary.
+    #[error("the pins' horizontal span, {span} m, is negligible against the line's length, {length} m: a slack line would hang vertically, not as a catenary; offset the pins horizontally")]
+    VerticalSpan {
+        /// Horizontal distance between the pins, m.
+        span: f64,
+        /// Unstretched length, m.
+        length: f64,
+    },
     /// No catenary of the supported kind exists (degenerate geometry, a line too long
     /// to be laid, a strain law that breaks down).
     #[error("no catenary solution: {0}")]
@@ -192,9 +201,10 @@ impl Catenary {
         }
         let span = p.top.x - p.bottom.x;
         if span.abs() <= 1e-12 * p.length {
-            return Err(CatenaryError::NoSolution(
-                "zero horizontal span: a slack line hangs vertically, not as a catenary",
-            ));
+            return Err(CatenaryError::VerticalSpan {
+                span,
+                length: p.length,
+            });
         }
         let dir = span.signum();
         let target = Vec2::new(span.abs(), p.top.y - p.bottom.y);
@@ -769,7 +779,10 @@ mod tests {
         assert_eq!(c.laid_length(), 0.0);
         let vertical = Vec2::new(0.0, -5.0);
         let r = Catenary::solve(&problem(1400.0, BOTTOM, vertical, None));
-        assert!(matches!(r, Err(CatenaryError::NoSolution(_))), "{r:?}");
+        assert!(
+            matches!(r, Err(CatenaryError::VerticalSpan { .. })),
+            "{r:?}"
+        );
         let r = Catenary::solve(&problem(1400.0, BOTTOM, TOP, Some(-500.0)));
         assert!(matches!(r, Err(CatenaryError::InvalidInput(_))), "{r:?}");
         // Too long to be laid towards the upper pin (L > span + rise).

@@ -22,6 +22,7 @@ pub mod loads;
 pub mod model;
 pub mod modes;
 pub mod output;
+pub mod plausibility;
 pub mod post;
 pub mod simulation;
 pub mod statics;

@@ -53,7 +53,10 @@ impl Riser {
     pub fn element_count(&self) -> usize {
         match &self.mesh {
             Mesh::Uniform { elements } => *elements,
-            Mesh::Sections(sections) => sections.iter().map(Section::elements).sum(),
+            Mesh::Sections(sections) => sections
+                .iter()
+                .map(Section::elements)
+                .fold(0, usize::saturating_add),
         }
     }
 
@@ -511,6 +514,209 @@ pub struct InvalidParameter {
     pub expected: String,
 }
 
+/// The physical range of a key: what no riser, sea or flow goes beyond.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range {
+    /// Dotted key (sections' keys as `riser.sections.length`).
+    pub key: &'static str,
+    /// Lower bound.
+    pub lo: f64,
+    /// Whether the lower bound itself is excluded.
+    pub lo_open: bool,
+    /// Upper bound (included).
+    pub hi: f64,
+    /// Why, in a few words.
+    pub why: &'static str,
+}
+
+const fn open(key: &'static str, hi: f64, why: &'static str) -> Range {
+    Range {
+        key,
+        lo: 0.0,
+        lo_open: true,
+        hi,
+        why,
+    }
+}
+
+const fn closed(key: &'static str, lo: f64, hi: f64, why: &'static str) -> Range {
+    Range {
+        key,
+        lo,
+        lo_open: false,
+        hi,
+        why,
+    }
+}
+
+/// The ranges of the case's numeric keys, SI. Beyond them lies no riser (the longest,
+/// stiffest, heaviest pipes with a wide margin), no sea on Earth and no flow in a pipe;
+/// values beyond are typing errors, and the model would fail on them (a stiffness of
+/// 1e308 N overflows the tangent, a wave of 1000 m is not a sea).
+pub const RANGES: &[Range] = &[
+    open(
+        "riser.length",
+        20_000.0,
+        "20 km, longer than any riser or mooring line",
+    ),
+    open(
+        "riser.sections.length",
+        20_000.0,
+        "20 km, longer than any riser",
+    ),
+    open(
+        "riser.outer_diameter",
+        5.0,
+        "5 m, wider than any riser pipe",
+    ),
+    open(
+        "riser.mass_per_length",
+        50_000.0,
+        "50 t/m, heavier than any pipe",
+    ),
+    open(
+        "riser.axial_stiffness",
+        1e12,
+        "1e12 N, ten times a 2 m steel pipe's",
+    ),
+    closed(
+        "riser.bending_stiffness",
+        0.0,
+        1e11,
+        "1e11 N m^2, ten times a 2 m steel pipe's",
+    ),
+    closed(
+        "riser.damping_ratio",
+        0.0,
+        10.0,
+        "a damping ratio of 10 is overdamped many times",
+    ),
+    closed(
+        "riser.axial_damping",
+        0.0,
+        1e12,
+        "1e12 N s, as stiff as the pipe itself",
+    ),
+    closed(
+        "riser.rayleigh_stiffness",
+        0.0,
+        10.0,
+        "10 s, overdamping every mode",
+    ),
+    closed(
+        "riser.drag_coefficient",
+        0.0,
+        10.0,
+        "drag coefficients of cylinders stay below 2",
+    ),
+    closed(
+        "riser.added_mass_coefficient",
+        0.0,
+        10.0,
+        "added-mass coefficients of cylinders stay near 1",
+    ),
+    closed(
+        "ends.coordinate",
+        -100_000.0,
+        100_000.0,
+        "100 km from the origin",
+    ),
+    closed(
+        "motion.amplitude",
+        -100.0,
+        100.0,
+        "100 m, more than any vessel moves",
+    ),
+    open("motion.period", 10_000.0, "10,000 s"),
+    open("sea.density", 2_000.0, "sea water is 1,000-1,050 kg/m^3"),
+    open("sea.gravity", 30.0, "9.78-9.83 m/s^2 on Earth"),
+    open("sea.depth", 12_000.0, "the deepest sea is 11 km"),
+    closed("waves.height", 0.0, 50.0, "50 m, above any wave recorded"),
+    open("waves.period", 50.0, "50 s, longer than any swell"),
+    closed(
+        "current.speed",
+        -10.0,
+        10.0,
+        "10 m/s, faster than any ocean current",
+    ),
+    open("seabed.depth", 12_000.0, "the deepest sea is 11 km"),
+    closed(
+        "seabed.normal_stiffness",
+        0.0,
+        1e10,
+        "1e10 N/m^3, stiffer than rock under a pipe",
+    ),
+    closed(
+        "seabed.normal_damping",
+        0.0,
+        1e9,
+        "1e9 N s/m^3, stopping any motion at once",
+    ),
+    closed(
+        "seabed.friction_coefficient",
+        0.0,
+        5.0,
+        "soil friction coefficients stay below 1.5",
+    ),
+    open("seabed.friction_velocity", 10.0, "10 m/s"),
+    open(
+        "contents.density",
+        5_000.0,
+        "5,000 kg/m^3, denser than any drilling mud",
+    ),
+    open(
+        "contents.liquid_density",
+        5_000.0,
+        "5,000 kg/m^3, denser than any drilling mud",
+    ),
+    closed(
+        "contents.gas_density",
+        0.1,
+        1_000.0,
+        "gas in a riser is at least 0.7 kg/m^3 (natural gas at 1 bar); as it tends to 0 the \
+         flow velocity G/rho in the gas grows without bound",
+    ),
+    closed(
+        "contents.velocity",
+        0.0,
+        100.0,
+        "100 m/s, faster than any pipe flow",
+    ),
+    closed(
+        "contents.inlet_overpressure",
+        -1e8,
+        2e9,
+        "-1,000 bar to 20,000 bar",
+    ),
+    closed(
+        "contents.roughness",
+        0.0,
+        0.1,
+        "10 cm, rougher than any pipe bore",
+    ),
+    open("contents.slug_wavelength", 20_000.0, "20 km"),
+    open("contents.slug_wavelength_min", 20_000.0, "20 km"),
+];
+
+/// A range's bound as people write it: `20000`, `1e12`.
+fn bound(v: f64) -> String {
+    if v.abs() >= 1e6 {
+        format!("{v:e}")
+    } else {
+        v.to_string()
+    }
+}
+
+/// The most elements a mesh may have: a 20 km riser in 0.2 m elements, ten times any
+/// converged mesh of the paper's riser; memory and time grow in proportion (statics
+/// of 100,000 elements takes about 10 s).
+pub const MAX_ELEMENTS: usize = 100_000;
+
+/// The range of `key` in [`RANGES`].
+pub fn range_of(key: &str) -> Option<&'static Range> {
+    RANGES.iter().find(|r| r.key == key)
+}
+
 struct Checker {
     problems: Vec<InvalidParameter>,
 }
@@ -531,6 +737,37 @@ impl Checker {
         }
     }
 
+    /// Requires `lo < value ≤ hi` (`lo_open`) or `lo ≤ value ≤ hi`: the physical range
+    /// of the key, beyond which no riser goes ([`RANGES`]).
+    fn within(&mut self, key: &str, value: f64, unit: &str) {
+        self.within_as(key, key, value, unit);
+    }
+
+    /// [`within`](Self::within) for `key` under the range of `range` (an indexed key,
+    /// a coordinate of a point).
+    fn within_as(&mut self, key: &str, range: &str, value: f64, unit: &str) {
+        let Some(r) = range_of(range) else {
+            unreachable!("{range} has a range in RANGES")
+        };
+        let low = if r.lo_open {
+            value > r.lo
+        } else {
+            value >= r.lo
+        };
+        let bracket = if r.lo_open { "(" } else { "[" };
+        self.finite(
+            key,
+            value,
+            |v| low && v <= r.hi,
+            &format!(
+                "a number in {bracket}{}, {}] ({unit}): {}",
+                bound(r.lo),
+                bound(r.hi),
+                r.why
+            ),
+        );
+    }
+
     fn positive(&mut self, key: &str, value: f64, unit: &str) {
         self.finite(
             key,
@@ -549,21 +786,22 @@ impl Checker {
         );
     }
 
-    fn point(&mut self, key: &str, p: Vec2) {
-        if !p.is_finite() {
-            self.fail(key, format!("[{}, {}]", p.x, p.y), "finite [x, y] in m");
+    /// A point [x, y] (m) within `range` for both coordinates.
+    fn point_within(&mut self, key: &str, p: Vec2, range: &str) {
+        let r = range_of(range).expect("a range in RANGES");
+        if !(p.is_finite() && [p.x, p.y].iter().all(|v| (r.lo..=r.hi).contains(v))) {
+            self.fail(
+                key,
+                format!("[{}, {}]", p.x, p.y),
+                format!("[x, y] with both in [{}, {}] (m): {}", r.lo, r.hi, r.why),
+            );
         }
     }
 
     fn flow(&mut self, f: &Flow) {
-        self.non_negative("contents.velocity", f.velocity, "m/s");
-        self.finite(
-            "contents.inlet_overpressure",
-            f.inlet_overpressure,
-            |_| true,
-            "a finite pressure (Pa)",
-        );
-        self.non_negative("contents.roughness", f.roughness, "m");
+        self.within("contents.velocity", f.velocity, "m/s");
+        self.within("contents.inlet_overpressure", f.inlet_overpressure, "Pa");
+        self.within("contents.roughness", f.roughness, "m");
     }
 
     /// The element count, or the sections: each with a length > 0 and an element
@@ -572,8 +810,12 @@ impl Checker {
     fn mesh(&mut self, r: &Riser) {
         let sections = match &r.mesh {
             Mesh::Uniform { elements } => {
-                if *elements < 2 {
-                    self.fail("riser.elements", elements, "an integer ≥ 2");
+                if !(2..=MAX_ELEMENTS).contains(elements) {
+                    self.fail(
+                        "riser.elements",
+                        elements,
+                        format!("an integer in [2, {MAX_ELEMENTS}]"),
+                    );
                 }
                 return;
             }
@@ -589,7 +831,12 @@ impl Checker {
             return;
         }
         for (i, s) in sections.iter().enumerate() {
-            self.positive(&format!("riser.sections[{i}].length"), s.length, "m");
+            self.within_as(
+                &format!("riser.sections[{i}].length"),
+                "riser.sections.length",
+                s.length,
+                "m",
+            );
             self.finite(
                 &format!("riser.sections[{i}].element_length"),
                 s.element_length,
@@ -609,18 +856,18 @@ impl Checker {
             );
         }
         let count = r.element_count();
-        if self.problems.len() == before && count < 2 {
+        if self.problems.len() == before && !(2..=MAX_ELEMENTS).contains(&count) {
             self.fail(
                 "riser.sections",
-                format!("{count} element"),
-                "two elements at least in all",
+                format!("{count} elements"),
+                format!("from 2 to {MAX_ELEMENTS} elements in all"),
             );
         }
     }
 
     fn motion(&mut self, key: &str, m: &HarmonicMotion) {
-        self.point(&format!("{key}.amplitude"), m.amplitude);
-        self.positive(&format!("{key}.period"), m.period, "s");
+        self.point_within(&format!("{key}.amplitude"), m.amplitude, "motion.amplitude");
+        self.within_as(&format!("{key}.period"), "motion.period", m.period, "s");
         self.finite(
             &format!("{key}.phase"),
             m.phase,
@@ -636,7 +883,7 @@ impl Case {
         match &self.contents {
             Contents::None => {}
             Contents::Steady { density, flow } => {
-                c.positive("contents.density", *density, "kg/m^3");
+                c.within("contents.density", *density, "kg/m^3");
                 c.flow(flow);
             }
             Contents::Slug {
@@ -645,8 +892,8 @@ impl Case {
                 model,
                 flow,
             } => {
-                c.positive("contents.liquid_density", *liquid_density, "kg/m^3");
-                c.non_negative("contents.gas_density", *gas_density, "kg/m^3");
+                c.within("contents.liquid_density", *liquid_density, "kg/m^3");
+                c.within("contents.gas_density", *gas_density, "kg/m^3");
                 if gas_density.is_finite()
                     && liquid_density.is_finite()
                     && gas_density >= liquid_density
@@ -659,7 +906,7 @@ impl Case {
                 }
                 match model {
                     SlugModel::Constant { wavelength } => {
-                        c.positive("contents.slug_wavelength", *wavelength, "m")
+                        c.within("contents.slug_wavelength", *wavelength, "m")
                     }
                     SlugModel::Inclination {
                         wavelength_min,
@@ -668,7 +915,7 @@ impl Case {
                         inclination_max,
                         ..
                     } => {
-                        c.positive("contents.slug_wavelength_min", *wavelength_min, "m");
+                        c.within("contents.slug_wavelength_min", *wavelength_min, "m");
                         c.finite(
                             "contents.slug_wavelength_max",
                             *wavelength_max,
@@ -712,9 +959,9 @@ impl Case {
             problems: Vec::new(),
         };
         let r = &self.riser;
-        c.positive("riser.length", r.length, "m");
+        c.within("riser.length", r.length, "m");
         c.mesh(r);
-        c.positive("riser.outer_diameter", r.outer_diameter, "m");
+        c.within("riser.outer_diameter", r.outer_diameter, "m");
         c.finite(
             "riser.inner_diameter",
             r.inner_diameter,
@@ -724,9 +971,9 @@ impl Case {
                 r.outer_diameter
             ),
         );
-        c.positive("riser.mass_per_length", r.mass_per_length, "kg/m");
-        c.positive("riser.axial_stiffness", r.axial_stiffness, "N");
-        c.non_negative("riser.bending_stiffness", r.bending_stiffness, "N m^2");
+        c.within("riser.mass_per_length", r.mass_per_length, "kg/m");
+        c.within("riser.axial_stiffness", r.axial_stiffness, "N");
+        c.within("riser.bending_stiffness", r.bending_stiffness, "N m^2");
         c.finite(
             "riser.poisson_ratio",
             r.poisson_ratio,
@@ -735,25 +982,25 @@ impl Case {
         );
         match r.damping {
             AxialDamping::ElementRatio { damping_ratio } => {
-                c.non_negative("riser.damping_ratio", damping_ratio, "-")
+                c.within("riser.damping_ratio", damping_ratio, "-")
             }
             AxialDamping::Material { axial_damping } => {
-                c.non_negative("riser.axial_damping", axial_damping, "N s")
+                c.within("riser.axial_damping", axial_damping, "N s")
             }
             AxialDamping::Rayleigh {
                 stiffness_coefficient,
-            } => c.non_negative("riser.rayleigh_stiffness", stiffness_coefficient, "s"),
+            } => c.within("riser.rayleigh_stiffness", stiffness_coefficient, "s"),
         }
-        c.non_negative("riser.drag_coefficient", r.drag_coefficient, "-");
-        c.non_negative(
+        c.within("riser.drag_coefficient", r.drag_coefficient, "-");
+        c.within(
             "riser.added_mass_coefficient",
             r.added_mass_coefficient,
             "-",
         );
 
         let e = &self.ends;
-        c.point("ends.bottom", e.bottom);
-        c.point("ends.top", e.top);
+        c.point_within("ends.bottom", e.bottom, "ends.coordinate");
+        c.point_within("ends.top", e.top, "ends.coordinate");
         for (key, p) in [("ends.bottom", e.bottom), ("ends.top", e.top)] {
             if p.y >= 0.0 {
                 c.fail(
@@ -779,9 +1026,9 @@ impl Case {
         }
 
         let s = &self.sea;
-        c.positive("sea.density", s.density, "kg/m^3");
-        c.positive("sea.gravity", s.gravity, "m/s^2");
-        c.positive("sea.depth", s.depth, "m");
+        c.within("sea.density", s.density, "kg/m^3");
+        c.within("sea.gravity", s.gravity, "m/s^2");
+        c.within("sea.depth", s.depth, "m");
         for (key, p) in [("ends.bottom", e.bottom), ("ends.top", e.top)] {
             if p.y.is_finite() && s.depth.is_finite() && -p.y > s.depth {
                 c.fail(
@@ -793,8 +1040,8 @@ impl Case {
         }
 
         if let Some(w) = &self.waves {
-            c.non_negative("waves.height", w.height, "m");
-            c.positive("waves.period", w.period, "s");
+            c.within("waves.height", w.height, "m");
+            c.within("waves.period", w.period, "s");
             c.finite("waves.phase", w.phase, |_| true, "a finite angle (rad)");
             c.non_negative("waves.ramp", w.ramp, "s");
         }
@@ -804,8 +1051,16 @@ impl Case {
             }
             for (i, &(y, u)) in cur.profile.iter().enumerate() {
                 let key = format!("current.profile[{i}]");
-                if !(y.is_finite() && u.is_finite() && y <= 0.0) {
-                    c.fail(&key, format!("[{y}, {u}]"), "finite [y ≤ 0 (m), u (m/s)]");
+                let speed = range_of("current.speed").expect("a range");
+                if !(y.is_finite() && u.is_finite() && y <= 0.0 && u.abs() <= speed.hi) {
+                    c.fail(
+                        &key,
+                        format!("[{y}, {u}]"),
+                        format!(
+                            "[y ≤ 0 (m), u (m/s)] with |u| ≤ {} m/s: {}",
+                            speed.hi, speed.why
+                        ),
+                    );
                 }
                 if i > 0 && y >= cur.profile[i - 1].0 {
                     c.fail(&key, format!("[{y}, {u}]"), "pairs ordered by decreasing y");
@@ -813,7 +1068,7 @@ impl Case {
             }
         }
         if let Some(b) = &self.seabed {
-            c.positive("seabed.depth", b.depth, "m");
+            c.within("seabed.depth", b.depth, "m");
             if b.depth.is_finite() {
                 for (key, p) in [("ends.bottom", e.bottom), ("ends.top", e.top)] {
                     // A pin more than a metre below the seabed is a mistake, not contact.
@@ -829,10 +1084,10 @@ impl Case {
                     }
                 }
             }
-            c.non_negative("seabed.normal_stiffness", b.normal_stiffness, "N/m^3");
-            c.non_negative("seabed.normal_damping", b.normal_damping, "N s/m^3");
-            c.non_negative("seabed.friction_coefficient", b.friction_coefficient, "-");
-            c.positive("seabed.friction_velocity", b.friction_velocity, "m/s");
+            c.within("seabed.normal_stiffness", b.normal_stiffness, "N/m^3");
+            c.within("seabed.normal_damping", b.normal_damping, "N s/m^3");
+            c.within("seabed.friction_coefficient", b.friction_coefficient, "-");
+            c.within("seabed.friction_velocity", b.friction_velocity, "m/s");
         }
 
         self.validate_contents(&mut c);
@@ -900,6 +1155,10 @@ impl Case {
             }
         }
 
+        if c.problems.is_empty() {
+            // Cross-key contradictions, once every key is in its range.
+            c.problems = crate::plausibility::refusals(self);
+        }
         if c.problems.is_empty() {
             Ok(())
         } else {

@@ -18,7 +18,7 @@ use crate::integrate::generalized_alpha::{self, GeneralizedAlpha, MechanicalSyst
 use crate::integrate::rk4::{stable_step, Rk4, REAL_AXIS_LIMIT};
 use crate::integrate::{IntegrationError, Integrator, OdeSystem, Statistics};
 use crate::loads::axial::{external_pressure, strain_for_effective_tension, PressureTerms};
-use crate::loads::contents::InternalFlow;
+use crate::loads::contents::{inclination, InternalFlow};
 use crate::loads::weight::submerged_weight_per_length;
 use crate::model::{Case, Contents, Integrator as IntegratorChoice, Mesh, SlugModel, Start};
 use crate::output::{RecordError, Recorder, Sample};
@@ -32,12 +32,13 @@ pub enum SimulationError {
     /// The case failed validation.
     #[error("invalid case: {}", .0.iter().map(|p| p.to_string()).collect::<Vec<_>>().join("; "))]
     Invalid(Vec<crate::model::InvalidParameter>),
-    /// No initial catenary through the pins.
+    /// No initial catenary through the pins. (The cause is in the message, not a
+    /// `source`: a front end printing the error chain would say it twice.)
     #[error("no initial shape: {0}")]
-    InitialShape(#[from] CatenaryError),
+    InitialShape(CatenaryError),
     /// The static solution did not converge.
     #[error("no static start: {0}")]
-    Statics(#[from] StaticsError),
+    Statics(StaticsError),
     /// The solution diverged.
     #[error("the simulation diverged at t = {time:.6} s near node {node} of {nodes}: {detail}")]
     Diverged {
@@ -59,6 +60,18 @@ pub enum SimulationError {
         /// The last output time recorded, s.
         time: f64,
     },
+}
+
+impl From<CatenaryError> for SimulationError {
+    fn from(e: CatenaryError) -> Self {
+        Self::InitialShape(e)
+    }
+}
+
+impl From<StaticsError> for SimulationError {
+    fn from(e: StaticsError) -> Self {
+        Self::Statics(e)
+    }
 }
 
 /// What a run did.
@@ -350,6 +363,82 @@ fn pressure_warning(system: &RiserSystem, initial: &[Vec2], arc_lengths: &[f64])
     })
 }
 
+/// Refuses slug model 2's inclination limits when, with those taken from the initial
+/// shape `initial` (the keys left out), the lower is not below the upper.
+fn check_inclination_limits(case: &Case, initial: &[Vec2]) -> Result<(), SimulationError> {
+    let Contents::Slug {
+        model:
+            SlugModel::Inclination {
+                inclination_min,
+                inclination_max,
+                ..
+            },
+        ..
+    } = &case.contents
+    else {
+        return Ok(());
+    };
+    let angles = || initial.windows(2).map(|w| inclination(w[1] - w[0]));
+    let shape_min = angles().fold(f64::INFINITY, f64::min);
+    let shape_max = angles().fold(f64::NEG_INFINITY, f64::max);
+    let lo = inclination_min.unwrap_or(shape_min);
+    let hi = inclination_max.unwrap_or(shape_max);
+    if lo < hi {
+        return Ok(());
+    }
+    let (key, value, other) = match (inclination_min, inclination_max) {
+        (_, Some(hi)) => (
+            "contents.inclination_max",
+            *hi,
+            format!("contents.inclination_min = {lo:.6} rad"),
+        ),
+        (Some(lo), None) => (
+            "contents.inclination_min",
+            *lo,
+            format!("contents.inclination_max = {hi:.6} rad"),
+        ),
+        (None, None) => unreachable!("a shape's least inclination is not above its greatest"),
+    };
+    let sense = if key.ends_with("max") {
+        "above"
+    } else {
+        "below"
+    };
+    Err(SimulationError::Invalid(vec![
+        crate::model::InvalidParameter {
+            key: key.into(),
+            value: value.to_string(),
+            expected: format!(
+                "a value {sense} {other} (the initial shape's inclinations span \
+                 [{shape_min:.6}, {shape_max:.6}] rad, which a key left out takes)"
+            ),
+        },
+    ]))
+}
+
+/// A warning when the riser hangs below the sea floor (y = −sea.depth) with no
+/// `[seabed]` to hold it: the model lets it pass through, which is rarely meant.
+fn below_sea_floor_warning(case: &Case, initial: &[Vec2], arc_lengths: &[f64]) -> Option<String> {
+    if case.seabed.is_some() {
+        return None;
+    }
+    let floor = -case.sea.depth;
+    let (i, lowest) = initial
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.y.total_cmp(&b.1.y))?;
+    (lowest.y < floor - 1e-6).then(|| {
+        format!(
+            "the riser hangs {:.1} m below the sea floor (sea.depth = {} m) at node {i} \
+             (s = {:.1} m) with no [seabed] to hold it: add a [seabed] section for contact, \
+             or shorten riser.length",
+            floor - lowest.y,
+            case.sea.depth,
+            arc_lengths[i]
+        )
+    })
+}
+
 /// A warning when the slug wavelength is shorter than two of the longest elements:
 /// each element then integrates the density wave exactly, but the discrete riser sees
 /// it sampled once per element, an aliased pattern of longer wavelength (docs/model.md,
@@ -563,12 +652,15 @@ impl Simulation {
                 Some(s)
             }
         };
+        check_inclination_limits(case, &initial)?;
         let system = RiserSystem::new(case, &initial);
-        let warnings = pressure_warning(&system, &initial, &arc_lengths)
+        let warnings = crate::plausibility::warnings(case)
             .into_iter()
+            .chain(pressure_warning(&system, &initial, &arc_lengths))
             .chain(resolution_warning(case))
+            .chain(below_sea_floor_warning(case, &initial, &arc_lengths))
             .collect();
-        Ok(Self {
+        let sim = Self {
             case: case.clone(),
             system,
             pins,
@@ -576,7 +668,9 @@ impl Simulation {
             catenary,
             statics,
             warnings,
-        })
+        };
+        sim.check_explicit_step()?;
+        Ok(sim)
     }
 
     /// Replaces the initial shape by `positions` (m, N + 1 nodes, velocities zero): a
@@ -655,19 +749,9 @@ impl Simulation {
     /// over the seabed friction's decay rate ([`RiserSystem::seabed_damping_rate`]).
     pub fn fixed_time_step(&self) -> Option<f64> {
         match self.case.simulation.integrator {
-            IntegratorChoice::Rk4 { time_step, courant } => Some(time_step.unwrap_or_else(|| {
-                let oscillatory = stable_step(
-                    self.system.max_frequency_bound(),
-                    self.system.damping_ratio_max(),
-                );
-                let rate = self.system.seabed_damping_rate();
-                let decay = if rate > 0.0 {
-                    REAL_AXIS_LIMIT / rate
-                } else {
-                    f64::INFINITY
-                };
-                courant * oscillatory.min(decay)
-            })),
+            IntegratorChoice::Rk4 { time_step, courant } => {
+                Some(time_step.unwrap_or_else(|| courant * self.explicit_step_limit()))
+            }
             IntegratorChoice::GeneralizedAlpha { time_step, .. } => {
                 Some(time_step.unwrap_or_else(|| default_implicit_step(&self.case)))
             }
@@ -694,6 +778,49 @@ impl Simulation {
             elements,
             memory_bytes: MEMORY_PER_ELEMENT * elements as f64,
         }
+    }
+
+    /// RK4's stability limit of this riser, s: the step [`fixed_time_step`](Self::fixed_time_step)
+    /// takes with `courant = 1` (the damped axial chain's and the seabed friction's).
+    pub fn explicit_step_limit(&self) -> f64 {
+        let oscillatory = stable_step(
+            self.system.max_frequency_bound(),
+            self.system.damping_ratio_max(),
+        );
+        let rate = self.system.seabed_damping_rate();
+        let decay = if rate > 0.0 {
+            REAL_AXIS_LIMIT / rate
+        } else {
+            f64::INFINITY
+        };
+        oscillatory.min(decay)
+    }
+
+    /// Refuses an RK4 `simulation.time_step` above the stability limit: the run would
+    /// diverge within its first seconds.
+    fn check_explicit_step(&self) -> Result<(), SimulationError> {
+        let IntegratorChoice::Rk4 {
+            time_step: Some(h), ..
+        } = self.case.simulation.integrator
+        else {
+            return Ok(());
+        };
+        let limit = self.explicit_step_limit();
+        if h > limit {
+            return Err(SimulationError::Invalid(vec![
+                crate::model::InvalidParameter {
+                    key: "simulation.time_step".into(),
+                    value: h.to_string(),
+                    expected: format!(
+                        "at most RK4's stability limit of this riser, {limit:.4e} s (its \
+                         shortest element's axial mode, or the seabed's damping): leave the key \
+                         out to take 0.9 times it, or use simulation.integrator = \
+                         \"generalized-alpha\""
+                    ),
+                },
+            ]));
+        }
+        Ok(())
     }
 
     /// Runs the simulation, streaming every output sample (the first at t = 0) to

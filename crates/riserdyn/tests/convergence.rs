@@ -59,13 +59,38 @@ fn tightening_the_tolerance_changes_the_top_tension_little() {
 }
 
 #[test]
-fn a_too_long_fixed_step_diverges_with_a_clear_error_and_keeps_the_results() {
+fn a_fixed_step_above_the_stability_limit_is_refused_with_the_limit() {
     let mut case = common::paper_case();
-    case.simulation.duration = 100.0;
-    // Twice the stability limit.
+    // Twice the stability limit (about 0.0136 s for 17.5 m elements).
     case.simulation.integrator = Integrator::Rk4 {
         time_step: Some(0.03),
         courant: 0.9,
+    };
+    let message = match Simulation::new(&case) {
+        Err(SimulationError::Invalid(problems)) => problems[0].to_string(),
+        other => panic!("unexpected {other:?}"),
+    };
+    assert!(
+        message.starts_with("simulation.time_step = 0.03"),
+        "{message}"
+    );
+    assert!(
+        message.contains("stability limit of this riser, 1.3"),
+        "{message}"
+    );
+}
+
+#[test]
+fn a_failing_newton_iteration_stops_with_a_clear_error_and_keeps_the_results() {
+    let mut case = common::paper_case();
+    case.simulation.duration = 100.0;
+    // One Newton iteration to a tolerance of a nanonewton: no step converges, however
+    // often it is halved.
+    case.simulation.integrator = Integrator::GeneralizedAlpha {
+        time_step: None,
+        spectral_radius: 0.9,
+        newton_tolerance: 1e-9,
+        newton_iterations: 1,
     };
     let sim = Simulation::new(&case).unwrap();
     let mut rec = MemoryRecorder::default();
@@ -76,17 +101,18 @@ fn a_too_long_fixed_step_diverges_with_a_clear_error_and_keeps_the_results() {
         SimulationError::Diverged {
             time, node, nodes, ..
         } => {
-            assert!(*time > 0.0 && *time < 100.0);
+            assert!(*time >= 0.0 && *time < 100.0);
             assert!(*node <= 80 && *nodes == 81);
         }
         other => panic!("unexpected {other:?}"),
     }
-    assert!(message.contains("diverged at t = ") && message.contains("node"));
+    assert!(message.contains("diverged at t = ") && message.contains("moved fastest"));
+    assert!(message.contains("Newton's iteration did not converge"));
     // Every sample up to the failure was recorded, with finite values.
     assert_eq!(rec.time.len(), failure.report.outputs);
     assert!(!rec.time.is_empty());
     assert!(rec.top_tension().iter().all(|t| t.is_finite()));
-    assert!(failure.report.statistics.steps > 0);
+    assert!(failure.report.statistics.rejected_steps > 0);
 }
 
 #[test]

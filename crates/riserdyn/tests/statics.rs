@@ -69,12 +69,12 @@ fn statics_converges_for_every_paper_case() {
 
 #[test]
 fn statics_matches_the_end_of_a_long_damped_run() {
-    // Still water, from the catenary, 600 s with extra structural damping of the
-    // transverse motion supplied by a large drag coefficient.
+    // Still water, from the catenary, 600 s with extra damping of the
+    // transverse motion supplied by a large drag coefficient (the largest accepted, 10).
     let mut case = paper_case();
     case.waves = None;
     case.contents = steady(700.0);
-    case.riser.drag_coefficient = 20.0;
+    case.riser.drag_coefficient = 10.0;
     case.simulation.duration = 600.0;
     case.simulation.output_interval = 10.0;
     let sim = Simulation::new(&case).unwrap();

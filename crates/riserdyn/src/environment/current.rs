@@ -3,8 +3,12 @@
 use crate::model::Current;
 
 /// Horizontal current velocity (m/s) at elevation `y` (m): linear between the profile's
-/// points, constant beyond its first (shallowest) and last (deepest) points.
+/// points, constant beyond its first (shallowest) and last (deepest) points. NaN at a
+/// NaN elevation (a diverged state), which the integrator then reports.
 pub fn current_velocity(current: &Current, y: f64) -> f64 {
+    if y.is_nan() {
+        return f64::NAN;
+    }
     let p = &current.profile;
     let first = p[0];
     let last = p[p.len() - 1];
@@ -36,5 +40,18 @@ mod tests {
         assert_eq!(current_velocity(&c, -50.0), 0.75);
         assert_eq!(current_velocity(&c, -300.0), 0.25);
         assert_eq!(current_velocity(&c, -900.0), 0.0);
+    }
+
+    /// A diverged state's NaN elevation gives NaN for the integrator to report; it
+    /// matched no interval of the profile and reached `unreachable!` (found by
+    /// crates/riserdyn-io/tests/properties.rs: `current.profile=[[-1e2, 1e308]]`).
+    #[test]
+    fn nan_elevation_gives_nan() {
+        for profile in [vec![(-100.0, 1e308)], vec![(0.0, 1.0), (-100.0, 0.5)]] {
+            let c = Current { profile };
+            assert!(current_velocity(&c, f64::NAN).is_nan());
+            assert!(current_velocity(&c, f64::INFINITY).is_finite());
+            assert!(current_velocity(&c, f64::NEG_INFINITY).is_finite());
+        }
     }
 }

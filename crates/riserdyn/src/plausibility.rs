@@ -1,0 +1,168 @@
+//! Checks that cross keys: what is refused because it contradicts itself (a seabed
+//! below the sea floor, a wave no sea can carry), and what is allowed but worth a
+//! warning (a breaking wave, a pin that leaves the water, a coarse implicit step).
+//! Single keys are held to their physical ranges by [`Case::validate`] and
+//! [`crate::model::RANGES`].
+
+use crate::environment::waves::finite_depth_wavenumber;
+use crate::model::{Case, HarmonicMotion, Integrator, InvalidParameter};
+use crate::simulation::shortest_forcing_period;
+
+/// Miche's coefficient of the breaking limit of regular waves,
+/// H_b = 0.142 λ tanh(k d) (Miche 1944; 1/7 in deep water, 0.78 d in shallow water).
+pub const MICHE_COEFFICIENT: f64 = 0.142;
+
+/// How far above the breaking limit a regular wave is refused: no sea carries a wave
+/// twice as steep as breaking; between 1 and 2 times it is warned of.
+pub const REFUSED_STEEPNESS: f64 = 2.0;
+
+/// Fewer implicit steps than this per forcing period leave its response unresolved
+/// (the default step takes 40).
+pub const MIN_STEPS_PER_PERIOD: f64 = 10.0;
+
+/// The breaking height H_b of a regular wave of period `period` (s) in water of
+/// `depth` (m) under `gravity` (m/s²), Miche's criterion: 0.142 λ tanh(k d), m.
+pub fn breaking_height(period: f64, depth: f64, gravity: f64) -> f64 {
+    let omega = 2.0 * std::f64::consts::PI / period;
+    let k = finite_depth_wavenumber(omega, gravity, depth);
+    MICHE_COEFFICIENT * (2.0 * std::f64::consts::PI / k) * (k * depth).tanh()
+}
+
+/// Cross-key contradictions, refused with the key they concern.
+pub fn refusals(case: &Case) -> Vec<InvalidParameter> {
+    let mut out = Vec::new();
+    let sea = &case.sea;
+    if let Some(b) = &case.seabed {
+        if b.depth > sea.depth * (1.0 + 1e-9) {
+            out.push(InvalidParameter {
+                key: "seabed.depth".into(),
+                value: b.depth.to_string(),
+                expected: format!(
+                    "at most sea.depth = {} m: the seabed is the sea floor or above it",
+                    sea.depth
+                ),
+            });
+        }
+    }
+    if let Some(w) = case.waves.as_ref().filter(|w| w.height > 0.0) {
+        let hb = breaking_height(w.period, sea.depth, sea.gravity);
+        if w.height > REFUSED_STEEPNESS * hb {
+            out.push(InvalidParameter {
+                key: "waves.height".into(),
+                value: w.height.to_string(),
+                expected: format!(
+                    "at most {:.2} m, twice the breaking height {hb:.2} m of a {} s wave in \
+                     {} m of water (Miche): no sea carries a steeper regular wave",
+                    REFUSED_STEEPNESS * hb,
+                    w.period,
+                    sea.depth
+                ),
+            });
+        }
+    }
+    out
+}
+
+/// Unusual but possible input: each warning names the key, the value and why.
+pub fn warnings(case: &Case) -> Vec<String> {
+    let mut out = Vec::new();
+    let sea = &case.sea;
+    if let Some(w) = case.waves.as_ref().filter(|w| w.height > 0.0) {
+        let hb = breaking_height(w.period, sea.depth, sea.gravity);
+        if w.height > hb {
+            out.push(format!(
+                "waves.height = {} m is above the breaking height {hb:.2} m of a {} s wave in \
+                 {} m of water (Miche): linear (Airy) kinematics overstate such a wave",
+                w.height, w.period, sea.depth
+            ));
+        }
+    }
+    for (key, mean, motion) in [
+        (
+            "ends.bottom_motion",
+            case.ends.bottom,
+            &case.ends.bottom_motion,
+        ),
+        ("ends.top_motion", case.ends.top, &case.ends.top_motion),
+    ] {
+        let Some(m) = motion else { continue };
+        let highest = mean.y + m.amplitude.y.abs();
+        if highest >= 0.0 {
+            out.push(format!(
+                "{key}.amplitude = [{}, {}] m lifts the pin to y = {highest} m, out of the \
+                 water: the model treats the whole riser as submerged (buoyancy, added mass \
+                 and drag as if under water)",
+                m.amplitude.x, m.amplitude.y
+            ));
+        }
+        let lowest = mean.y - m.amplitude.y.abs();
+        let floor = case.seabed.as_ref().map_or(sea.depth, |b| b.depth);
+        if -lowest > floor * (1.0 + 1e-9) {
+            out.push(format!(
+                "{key}.amplitude = [{}, {}] m takes the pin down to y = {lowest} m, below the \
+                 sea floor at {floor} m",
+                m.amplitude.x, m.amplitude.y
+            ));
+        }
+        out.extend(ramp_warning(key, m));
+    }
+    if let Some(b) = &case.seabed {
+        if b.depth < 0.99 * sea.depth {
+            out.push(format!(
+                "seabed.depth = {} m is shallower than sea.depth = {} m: the waves' kinematics \
+                 take the deeper sea",
+                b.depth, sea.depth
+            ));
+        }
+    }
+    if let Integrator::GeneralizedAlpha {
+        time_step: Some(h), ..
+    } = case.simulation.integrator
+    {
+        if let Some(p) = shortest_forcing_period(case) {
+            if h > p / MIN_STEPS_PER_PERIOD {
+                out.push(format!(
+                    "simulation.time_step = {h} s takes {:.1} steps per period of the shortest \
+                     forcing ({p:.3} s): fewer than {MIN_STEPS_PER_PERIOD}, its response is not \
+                     resolved (the default step takes 40)",
+                    p / h
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// A ramp shorter than a tenth of the motion's period starts it almost at once: an
+/// impulse the run then carries as a transient.
+fn ramp_warning(key: &str, m: &HarmonicMotion) -> Option<String> {
+    let size = m.amplitude.norm();
+    (size > 0.0 && m.ramp > 0.0 && m.ramp < 0.1 * m.period).then(|| {
+        format!(
+            "{key}.ramp = {} s is under a tenth of {key}.period = {} s: the motion starts \
+             almost at once",
+            m.ramp, m.period
+        )
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn breaking_height_is_a_seventh_of_the_wavelength_in_deep_water() {
+        // Deep water: λ = g T² / (2π), H_b = 0.142 λ.
+        let (t, g) = (10.0, 9.81);
+        let lambda = g * t * t / (2.0 * std::f64::consts::PI);
+        let hb = breaking_height(t, 5000.0, g);
+        assert!((hb / (0.142 * lambda) - 1.0).abs() < 1e-9, "{hb}");
+        // Shallow water: H_b → 0.142 · 2π d = 0.89 d (Miche's limit), here within 2 %.
+        let d = 2.0;
+        let hb = breaking_height(60.0, d, g);
+        assert!(
+            (hb / (0.142 * 2.0 * std::f64::consts::PI * d) - 1.0).abs() < 0.02,
+            "{hb}"
+        );
+    }
+}
