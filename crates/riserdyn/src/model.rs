@@ -698,9 +698,11 @@ pub const RANGES: &[Range] = &[
     open("contents.slug_wavelength_min", 20_000.0, "20 km"),
 ];
 
-/// A range's bound as people write it: `20000`, `1e12`.
-fn bound(v: f64) -> String {
-    if v.abs() >= 1e6 {
+/// A number as people write it: `20000`, `0.05`, `1e12`, `1e-9` (exponent form from
+/// 1e6 up and below 1e-4, where the plain form runs to hundreds of digits).
+pub fn format_number(v: f64) -> String {
+    let a = v.abs();
+    if a.is_finite() && a != 0.0 && !(1e-4..1e6).contains(&a) {
         format!("{v:e}")
     } else {
         v.to_string()
@@ -733,7 +735,7 @@ impl Checker {
     /// Requires a finite value with `ok(value)`.
     fn finite(&mut self, key: &str, value: f64, ok: impl Fn(f64) -> bool, expected: &str) {
         if !value.is_finite() || !ok(value) {
-            self.fail(key, value, expected);
+            self.fail(key, format_number(value), expected);
         }
     }
 
@@ -761,8 +763,8 @@ impl Checker {
             |v| low && v <= r.hi,
             &format!(
                 "a number in {bracket}{}, {}] ({unit}): {}",
-                bound(r.lo),
-                bound(r.hi),
+                format_number(r.lo),
+                format_number(r.hi),
                 r.why
             ),
         );

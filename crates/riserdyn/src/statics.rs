@@ -19,7 +19,9 @@ use crate::vec2::Vec2;
 pub struct StaticsOptions {
     /// Largest number of Newton iterations.
     pub max_iterations: usize,
-    /// Converged when the largest nodal force residual is below this, N.
+    /// Converged when the largest nodal force residual is below this, N, or below the
+    /// residual that rounding the positions alone leaves ([`rounding_residual`]), if
+    /// larger.
     pub tolerance: f64,
 }
 
@@ -92,6 +94,24 @@ fn norm2(v: &[f64]) -> f64 {
     v.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
+/// The nodal force residual that rounding the positions to f64 alone leaves, N:
+/// 16 ε |x|_max EA / l_min (a node's coordinates carry a rounding of ε |x|, which the
+/// shortest element's axial stiffness EA / l turns into a force). About 1e-4 N for the
+/// paper's 80 elements; 0.2 N for 100,000 elements of 14 mm, where a fixed 1e-3 N
+/// cannot be met.
+pub fn rounding_residual(system: &RiserSystem, pos: &[Vec2], axial_stiffness: f64) -> f64 {
+    let scale = pos
+        .iter()
+        .map(|p| p.x.abs().max(p.y.abs()))
+        .fold(0.0, f64::max);
+    let shortest = system
+        .unstretched()
+        .iter()
+        .copied()
+        .fold(f64::INFINITY, f64::min);
+    16.0 * f64::EPSILON * scale * axial_stiffness / shortest
+}
+
 /// Solves for the static equilibrium of `case` (see [`static_case`]) from the node
 /// positions `start` (m; the pins stay where `start` has them).
 pub fn solve_statics(
@@ -107,12 +127,17 @@ pub fn solve_statics(
     let move_limit: Vec<f64> = (1..n).map(|i| 0.25 * l0[i - 1].min(l0[i])).collect();
     let mut ws = Workspace::new(n);
     let mut pos = start.to_vec();
+    let tolerance = options.tolerance.max(rounding_residual(
+        &system,
+        start,
+        case.riser.axial_stiffness,
+    ));
     let (mut f, mut worst, mut node) = residual(&system, &pos, &mut ws);
     let mut step_cuts = 0;
     let mut iterations = 0;
     for iteration in 0..options.max_iterations {
         iterations = iteration;
-        if worst < options.tolerance {
+        if worst < tolerance {
             return Ok(StaticSolution {
                 positions: pos,
                 iterations: iteration,
@@ -153,7 +178,7 @@ pub fn solve_statics(
             step_cuts += 1;
         }
     }
-    if worst < options.tolerance {
+    if worst < tolerance {
         return Ok(StaticSolution {
             positions: pos,
             iterations: options.max_iterations,

@@ -206,9 +206,10 @@ impl Integrator for DormandPrince {
                 self.err_old = err;
                 let next = h * factor;
                 // A step shortened to land on an output time says little about the
-                // next one: keep the earlier proposal unless the error asks for less.
-                self.h = if landing && h < proposal {
-                    proposal.min(next.max(proposal))
+                // next one: keep the earlier proposal unless the error asks for less
+                // than the step it was measured on.
+                self.h = if landing && h < proposal && factor >= 1.0 {
+                    proposal
                 } else {
                     next
                 };
@@ -259,6 +260,18 @@ mod tests {
         assert!(e9 < e6 / 100.0);
         assert!(s9.steps > s6.steps);
         assert_eq!(s6.force_evaluations, 1 + 6 * (s6.steps + s6.rejected_steps));
+    }
+
+    #[test]
+    fn a_step_shortened_to_land_on_an_output_keeps_the_proposal() {
+        let mut sys = Oscillator { omega: 2.0 };
+        let mut dp = DormandPrince::new(0.0, vec![1.0, 0.0], 1e-6, 1e-6, 1.0, 1e-3);
+        dp.advance_to(&mut sys, 1.0).unwrap();
+        let proposal = dp.proposed_step();
+        // An output a tenth of the proposal away: the short landing step's tiny error
+        // would let the step grow from 0.1 × proposal only; the proposal stays.
+        dp.advance_to(&mut sys, 1.0 + 0.1 * proposal).unwrap();
+        assert_eq!(dp.proposed_step(), proposal);
     }
 
     #[test]
