@@ -180,6 +180,11 @@ fn check(case: Option<&Path>, overrides: &[String]) -> Result<(), Failure> {
     let loaded = load(case, overrides)?;
     let sim = Simulation::new(&loaded.case).map_err(input)?;
     warn(&sim);
+    let layout = layout_of(&loaded, &sim);
+    let plan = planned(&loaded, &sim, &layout, true);
+    let estimate = resources::describe(&plan);
+    resources::check_plan(&[plan], false)
+        .map_err(|e| input(anyhow::anyhow!("{e}\n(a run would take {estimate})")))?;
     let c = sim.catenary();
     println!(
         "{}: valid. Initial catenary: horizontal tension {:.1} kN, top {:.1} kN, bottom {:.1} kN, laid length {:.1} m.",
@@ -189,11 +194,7 @@ fn check(case: Option<&Path>, overrides: &[String]) -> Result<(), Failure> {
         c.bottom_tension() / 1e3,
         c.laid_length()
     );
-    let layout = layout_of(&loaded, &sim);
-    println!(
-        "A run would take {}.",
-        resources::describe(&planned(&loaded, &sim, &layout, true))
-    );
+    println!("A run would take {estimate}.");
     Ok(())
 }
 

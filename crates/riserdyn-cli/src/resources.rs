@@ -1,8 +1,8 @@
 //! What a run will take, checked before it starts: output records, disk, memory, work.
 //!
 //! Refused outright (exit 2), whatever `--force` says: more output records than
-//! `fields.nc` can hold, more results than the disk has room for, more memory than
-//! the machine has free. Refused unless `--force`: results above [`LARGE_OUTPUT`]
+//! `fields.nc` can hold, more than [`ABSURD_STEPS`] steps, more results than the disk
+//! has room for, more memory than the machine has free. Refused unless `--force`: results above [`LARGE_OUTPUT`]
 //! bytes, or work above [`LARGE_WORK`] element evaluations (hours of one core).
 
 use std::path::Path;
@@ -17,6 +17,10 @@ pub const LARGE_OUTPUT: u64 = 10_000_000_000;
 /// Work beyond this needs `--force`, element evaluations (force evaluations times
 /// elements; at 0.1-0.3 µs each, 3 to 8 hours of one core).
 pub const LARGE_WORK: f64 = 1e11;
+
+/// More steps than this are refused even with `--force`: at a microsecond a step (a
+/// riser of a few elements) it is eleven days.
+pub const ABSURD_STEPS: f64 = 1e12;
 
 /// One run's estimate and where its results go.
 pub struct Planned<'a> {
@@ -73,8 +77,33 @@ fn available_memory() -> Option<f64> {
 }
 
 /// Checks runs that write into `out` (a study's cases, or one run) against the
-/// machine and the limits; the error says what was estimated and what to change.
+/// machine and the limits ([`check_plan`], then the free disk space); the error says
+/// what was estimated and what to change.
 pub fn check(runs: &[Planned<'_>], out: &Path, force: bool) -> Result<(), String> {
+    check_plan(runs, force)?;
+    let total = total_bytes(runs);
+    let free = available_space(out).map_err(|e| format!("cannot tell the free disk space: {e}"))?;
+    if total > free {
+        return Err(format!(
+            "the results would take about {} and {} has {} free: lengthen \
+             simulation.output_interval, shorten simulation.duration, or write elsewhere (--out)",
+            bytes(total),
+            out.display(),
+            bytes(free)
+        ));
+    }
+    Ok(())
+}
+
+fn total_bytes(runs: &[Planned<'_>]) -> u64 {
+    runs.iter()
+        .map(Planned::output_bytes)
+        .fold(0, u64::saturating_add)
+}
+
+/// The checks that need no output directory: records, memory, and (without `force`)
+/// the size of the results and the work.
+pub fn check_plan(runs: &[Planned<'_>], force: bool) -> Result<(), String> {
     for p in runs {
         if p.with_fields && p.estimate.outputs > MAX_RECORDS as u64 {
             return Err(format!(
@@ -83,6 +112,14 @@ pub fn check(runs: &[Planned<'_>], out: &Path, force: bool) -> Result<(), String
                 p.name, p.estimate.outputs
             ));
         }
+    }
+    let absurd = |s: f64| !s.is_finite() || s > ABSURD_STEPS;
+    if let Some(p) = runs.iter().find(|p| absurd(p.estimate.steps)) {
+        return Err(format!(
+            "{}: the run would take {:.3e} steps (more than {ABSURD_STEPS:e}, weeks of \
+             computing): check simulation.duration and simulation.time_step",
+            p.name, p.estimate.steps
+        ));
     }
     let memory = runs
         .iter()
@@ -99,20 +136,7 @@ pub fn check(runs: &[Planned<'_>], out: &Path, force: bool) -> Result<(), String
             ));
         }
     }
-    let total: u64 = runs
-        .iter()
-        .map(Planned::output_bytes)
-        .fold(0, u64::saturating_add);
-    let free = available_space(out).map_err(|e| format!("cannot tell the free disk space: {e}"))?;
-    if total > free {
-        return Err(format!(
-            "the results would take about {} and {} has {} free: lengthen \
-             simulation.output_interval, shorten simulation.duration, or write elsewhere (--out)",
-            bytes(total),
-            out.display(),
-            bytes(free)
-        ));
-    }
+    let total = total_bytes(runs);
     if force {
         return Ok(());
     }

@@ -386,8 +386,18 @@ fn fine_meshes_check_quickly_and_run() {
         text.contains("valid") && text.contains("A run would take about"),
         "{text}"
     );
-    // 100,000 elements: statics converges to the residual rounding allows.
-    let o = riserdyn(dir.path(), &["check", "--set", "riser.elements=100000"]);
+    // 100,000 elements: statics converges to the residual rounding allows (and the
+    // run is held to 41 samples, the fields of 4001 would be 26 GB).
+    let o = riserdyn(
+        dir.path(),
+        &[
+            "check",
+            "--set",
+            "riser.elements=100000",
+            "--set",
+            "simulation.output_interval=10",
+        ],
+    );
     assert!(o.status.success(), "{}", stderr(&o));
 }
 

@@ -859,9 +859,14 @@ impl Checker {
         }
         let count = r.element_count();
         if self.problems.len() == before && !(2..=MAX_ELEMENTS).contains(&count) {
+            let count = if count == usize::MAX {
+                format!("more than {MAX_ELEMENTS} elements")
+            } else {
+                format!("{count} elements")
+            };
             self.fail(
                 "riser.sections",
-                format!("{count} elements"),
+                count,
                 format!("from 2 to {MAX_ELEMENTS} elements in all"),
             );
         }

@@ -68,12 +68,14 @@ impl ResultsLayout {
         // part: the arc lengths and a header of a few kB.
         let fields = if with_fields {
             let record = 8 * (1 + 3 * nodes + 5 * nodes.saturating_sub(1));
-            record.saturating_mul(records) + 16 * nodes + 8192
+            record
+                .saturating_mul(records)
+                .saturating_add(16 * nodes + 8192)
         } else {
             0
         };
         // CSV: nine numbers of at most 24 characters and their separators a row.
-        let csv = 9 * 25 * records + 256;
+        let csv = (9 * 25_u64).saturating_mul(records).saturating_add(256);
         fields.saturating_add(csv).saturating_add(16384)
     }
 }
