@@ -417,13 +417,15 @@ fn run_study(
             },
         })?;
     if outcome.interrupted {
+        let cut = outcome.cases.iter().filter(|c| c.interrupted).count();
+        let finished = outcome.cases.len() - cut;
         return Err(Failure {
             code: stop.exit_code().unwrap_or(130),
             error: anyhow::anyhow!(
-                "interrupted: {} of {} cases run (the last ones cut short, status \
-                 \"interrupted\" in their summary.json); no report written",
-                outcome.cases.len(),
-                study.cases.len()
+                "interrupted: of {} cases, {finished} finished, {cut} cut short (status \
+                 \"interrupted\" in their summary.json) and {} not started; no report written",
+                study.cases.len(),
+                study.cases.len() - outcome.cases.len()
             ),
         });
     }

@@ -190,6 +190,42 @@ fn kill_9_keeps_the_earlier_results_and_leaves_a_partial_netcdf_that_opens() {
     assert_eq!(summary(&r)["case"]["simulation"]["duration"], 2.0);
 }
 
+#[cfg(unix)]
+#[test]
+fn an_interrupted_study_says_what_ran_and_writes_no_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let set = LONG_RUN
+        .iter()
+        .map(|s| format!("{s:?}"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let study = format!(
+        "name = \"long\"\ntitle = \"two long runs\"\nbase = \"default\"\nset = [{set}]\n\
+         modes = 0\n[[case]]\nname = \"A\"\n[[case]]\nname = \"B\"\n"
+    );
+    std::fs::write(dir.path().join("long.toml"), study).unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_riserdyn"))
+        .current_dir(dir.path())
+        .args(["study", "long.toml", "--out", "s", "--jobs", "1", "--quiet"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("starts");
+    let s = dir.path().join("s");
+    wait_for(&s.join("A").join(".partial").join("timeseries.csv"));
+    std::thread::sleep(Duration::from_millis(300));
+    signal(&child, "INT");
+    let o = child.wait_with_output().unwrap();
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(130), "{e}");
+    assert!(
+        e.contains("0 finished, 1 cut short") && e.contains("1 not started"),
+        "{e}"
+    );
+    assert_eq!(summary(&s.join("A"))["status"], "interrupted");
+    assert!(!s.join("B").exists() && !s.join("study").exists());
+}
+
 /// `riserdyn run` with `sets` is refused (exit 2) before it writes anything, with a
 /// message holding every one of `parts`.
 fn assert_refused_before_running(sets: &[&str], parts: &[&str]) {
