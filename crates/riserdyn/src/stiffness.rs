@@ -3,7 +3,7 @@
 //! Newton matrix) and the damping C = −∂F/∂v (the implicit integrator). x holds the
 //! N + 1 node positions, (x, y) interleaved; F the nodal forces of
 //! [`RiserSystem::evaluate`]. Each term's tangent sits beside its force in
-//! [`crate::loads`]; this module assembles them ([`add_tangent`]) into a dense matrix
+//! [`crate::loads`]; this module assembles them ([`add_tangent`]) into a band matrix
 //! or any other [`BlockSink`].
 //!
 //! The change of the effective tension with the elevation through the pressures,
@@ -19,66 +19,6 @@ use crate::loads::morison::drag_tangent;
 use crate::loads::seabed::{friction_tangent, normal_reaction, normal_reaction_tangent};
 use crate::vec2::{plus, scale, Mat2, Vec2};
 
-/// A dense square matrix, row-major.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Dense {
-    /// Order.
-    pub n: usize,
-    /// Entries, row-major.
-    pub a: Vec<f64>,
-}
-
-impl Dense {
-    /// The zero matrix of order `n`.
-    pub fn zeros(n: usize) -> Self {
-        Self {
-            n,
-            a: vec![0.0; n * n],
-        }
-    }
-
-    /// Entry (i, j).
-    pub fn get(&self, i: usize, j: usize) -> f64 {
-        self.a[i * self.n + j]
-    }
-
-    fn add(&mut self, i: usize, j: usize, v: f64) {
-        self.a[i * self.n + j] += v;
-    }
-
-    /// Adds the 2×2 block `b` (rows of node `p`, columns of node `q`).
-    fn add_block(&mut self, p: usize, q: usize, b: Mat2) {
-        for (r, row) in b.iter().enumerate() {
-            for (c, v) in row.iter().enumerate() {
-                self.add(2 * p + r, 2 * q + c, *v);
-            }
-        }
-    }
-
-    /// The submatrix of the rows and columns in `keep`.
-    pub fn restrict(&self, keep: &[usize]) -> Dense {
-        let mut out = Dense::zeros(keep.len());
-        for (r, &i) in keep.iter().enumerate() {
-            for (c, &j) in keep.iter().enumerate() {
-                out.a[r * keep.len() + c] = self.get(i, j);
-            }
-        }
-        out
-    }
-
-    /// Largest |K − Kᵀ| / 2 relative to the largest |K|.
-    pub fn asymmetry(&self) -> f64 {
-        let (mut skew, mut size) = (0.0_f64, 0.0_f64);
-        for i in 0..self.n {
-            for j in 0..self.n {
-                skew = skew.max(0.5 * (self.get(i, j) - self.get(j, i)).abs());
-                size = size.max(self.get(i, j).abs());
-            }
-        }
-        skew / size
-    }
-}
-
 /// Receives 2×2 blocks of a matrix over the nodes (row block of node `p`, column block
 /// of node `q`, 0 = lower pin): a dense matrix, or the band matrix of the free nodes.
 pub trait BlockSink {
@@ -86,9 +26,16 @@ pub trait BlockSink {
     fn add_block(&mut self, p: usize, q: usize, b: Mat2);
 }
 
-impl BlockSink for Dense {
+/// Every node's rows and columns (node p at 2 p and 2 p + 1), pins included: a node
+/// couples to the nodes up to two away, so [`FREE_NODE_BANDWIDTH`] sub- and
+/// super-diagonals hold every block.
+impl BlockSink for BandMatrix {
     fn add_block(&mut self, p: usize, q: usize, b: Mat2) {
-        Dense::add_block(self, p, q, b);
+        for (r, row) in b.iter().enumerate() {
+            for (c, v) in row.iter().enumerate() {
+                self.add(2 * p + r, 2 * q + c, *v);
+            }
+        }
     }
 }
 
@@ -281,9 +228,11 @@ fn add_stiffness_at_rest(system: &RiserSystem, pos: &[Vec2], t: f64, sink: &mut 
 }
 
 /// The tangent stiffness (N/m) of every node, free or pinned, of `system` at rest in
-/// the configuration `pos` (m), evaluated at time `t` (s).
-pub fn tangent_stiffness(system: &RiserSystem, pos: &[Vec2], t: f64) -> Dense {
-    let mut k = Dense::zeros(2 * (system.elements() + 1));
+/// the configuration `pos` (m), evaluated at time `t` (s), as a band matrix of order
+/// 2 (N + 1).
+pub fn tangent_stiffness(system: &RiserSystem, pos: &[Vec2], t: f64) -> BandMatrix {
+    let order = 2 * (system.elements() + 1);
+    let mut k = BandMatrix::zeros(order, FREE_NODE_BANDWIDTH, FREE_NODE_BANDWIDTH);
     add_stiffness_at_rest(system, pos, t, &mut k);
     k
 }

@@ -3,8 +3,9 @@
 mod common;
 
 use riserdyn::assembly::Workspace;
+use riserdyn::banded::BandMatrix;
 use riserdyn::model::*;
-use riserdyn::stiffness::{add_tangent, tangent_stiffness, Dense, TangentWeights};
+use riserdyn::stiffness::{add_tangent, tangent_stiffness, TangentWeights, FREE_NODE_BANDWIDTH};
 use riserdyn::{Simulation, Vec2};
 
 fn case(poisson_ratio: f64, seabed: bool, contents: bool) -> Case {
@@ -21,12 +22,13 @@ fn case(poisson_ratio: f64, seabed: bool, contents: bool) -> Case {
     c
 }
 
-/// Compares `matrix` (blocks of the 13 nodes of the 12-element riser) with central
+/// Compares `matrix` (blocks of the 13 nodes of the 12-element riser; zero outside its
+/// band, which the differences must then be too) with central
 /// differences of the free nodes' forces, perturbing each free degree of freedom by
 /// ±`h` in the state `forces` receives (node index, component, offset): returns the
 /// largest difference and the largest entry.
 fn against_central_differences(
-    matrix: &Dense,
+    matrix: &BandMatrix,
     h: f64,
     mut forces: impl FnMut(usize, usize, f64) -> Vec<Vec2>,
 ) -> (f64, f64) {
@@ -113,7 +115,7 @@ fn analytic_damping_matches_finite_differences_of_the_velocity() {
     let t = 3.0;
     let mut ws = Workspace::new(12);
     system.evaluate(t, &pos, &vel, &mut ws);
-    let mut damping = Dense::zeros(26);
+    let mut damping = BandMatrix::zeros(26, FREE_NODE_BANDWIDTH, FREE_NODE_BANDWIDTH);
     let weights = TangentWeights {
         stiffness: 0.0,
         damping: 1.0,
