@@ -291,17 +291,17 @@ fn inner_diameter_not_below_outer_is_refused() {
 }
 
 #[test]
-fn riser_shorter_than_its_pins_distance_is_refused() {
+fn riser_shorter_than_its_pins_distance_starts_taut_with_a_warning() {
     let o = check_edited("length = 1400.0", "length = 1300.0");
-    assert_refused(
-        &o,
-        &[
-            "riser.length",
-            "1300",
-            "distance between the pins",
-            "1320.03",
-        ],
+    let e = stderr(&o);
+    assert!(o.status.success(), "{e}");
+    assert!(
+        e.contains("riser.length = 1300 m is 1.54 % shorter than the distance between the pins"),
+        "{e}"
     );
+    // The straight, stretched start: a tension of the order of EA times the strain.
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("valid"), "{text}");
 }
 
 #[test]

@@ -3018,16 +3018,9 @@ output_interval = 0.1
     }
 
     #[test]
-    fn riser_shorter_than_the_pin_distance_is_refused() {
-        let text = edit("length = 1400.0", "length = 1000.0");
-        assert_has(
-            &error(&text, &[]).to_string(),
-            &[
-                &format!("line {}", line(&text, "length")),
-                "riser.length = 1000",
-                "more than the distance between the pins, 1320.037878 m",
-            ],
-        );
+    fn riser_shorter_than_the_pin_distance_loads_as_a_taut_line() {
+        let text = edit("length = 1400.0", "length = 1300.0");
+        assert_eq!(load(&text, &[]).unwrap().case.riser.length, 1300.0);
     }
 
     #[test]
@@ -3361,9 +3354,7 @@ output_interval = 0.1
         assert_has(
             &error(text, &["riser.length=-5"]).to_string(),
             &[
-                "test.toml: 2 problems",
                 "override `riser.length=-5`: riser.length = -5: expected a number in (0, 20000] (m)",
-                "override `riser.length=-5`: riser.length = -5: expected more than the distance",
             ],
         );
         assert_has(

@@ -91,14 +91,6 @@ pub enum CatenaryError {
     /// a pin below the seabed).
     #[error("invalid catenary problem: {0}")]
     InvalidInput(&'static str),
-    /// The unstretched length does not exceed the straight distance between the pins.
-    #[error("line too short: unstretched length {length} m is not more than the pin distance {distance} m")]
-    TooShort {
-        /// Unstretched length, m.
-        length: f64,
-        /// Distance between the pins, m.
-        distance: f64,
-    },
     /// The pins are (almost) one above the other: a slack line would hang vertically,
     /// folded, which is no catenary.
     #[error("the pins' horizontal span, {span} m, is negligible against the line's length, {length} m: a slack line would hang vertically, not as a catenary; offset the pins horizontally")]
@@ -193,12 +185,6 @@ impl Catenary {
             }
         }
         let distance = (p.top - p.bottom).norm();
-        if p.length <= distance {
-            return Err(CatenaryError::TooShort {
-                length: p.length,
-                distance,
-            });
-        }
         let span = p.top.x - p.bottom.x;
         if span.abs() <= 1e-12 * p.length {
             return Err(CatenaryError::VerticalSpan {
@@ -209,8 +195,14 @@ impl Catenary {
         let dir = span.signum();
         let target = Vec2::new(span.abs(), p.top.y - p.bottom.y);
 
-        // Free hanging: unknowns (H, V0).
-        let (h0, v0) = inextensible_free(p.length, p.weight, target);
+        // Free hanging: unknowns (H, V0). A line barely longer than the pin distance, or
+        // shorter (a taut line, stretched), starts from the straight chord at the
+        // tension its stretch needs; a slack one from the inextensible catenary.
+        let (h0, v0) = if p.length <= distance * (1.0 + TAUT_SLACK) {
+            taut_guess(p, target, distance)?
+        } else {
+            inextensible_free(p.length, p.weight, target)
+        };
         let free = |z: [f64; 2]| Trial {
             h: z[0],
             v_start: z[1],
@@ -488,6 +480,44 @@ fn inextensible_free(l: f64, w: f64, target: Vec2) -> (f64, f64) {
     (w * a, w * a * ((v / l).atanh() - u).sinh())
 }
 
+/// Slack below which a line starts from the straight chord ([`taut_guess`]) rather than
+/// the inextensible catenary, whose tension grows without bound as the slack vanishes.
+const TAUT_SLACK: f64 = 1e-4;
+
+/// First guess (H, V0) for a taut line: straight along the chord `target` (horizontal
+/// span, rise; m) of length `distance` (m), at the effective tension T whose strain
+/// stretches the unstretched length to the chord, ε(T) = distance / length − 1 (at the
+/// midpoint's elevation; at least the slack tension of [`TAUT_SLACK`]), with the
+/// weight shared by the pins: V0 = T sin θ − w L / 2.
+fn taut_guess(
+    p: &CatenaryProblem,
+    target: Vec2,
+    distance: f64,
+) -> Result<(f64, f64), CatenaryError> {
+    let mid_s = 0.5 * p.length;
+    let mid_y = 0.5 * (p.bottom.y + p.top.y);
+    let wanted = (distance / p.length - 1.0).max(0.0);
+    let excess = |t: f64| (p.strain)(mid_s, mid_y, t) - wanted;
+    // Bracket: from a tension of the weight's order up, doubling.
+    let floor = p.weight * p.length;
+    let mut hi = floor;
+    while excess(hi) < 0.0 {
+        hi *= 2.0;
+        if !hi.is_finite() || hi > 1e30 {
+            return Err(CatenaryError::NoSolution(
+                "no tension stretches the line to the distance between the pins",
+            ));
+        }
+    }
+    let t = if excess(0.0) >= 0.0 {
+        floor
+    } else {
+        bisect(excess, 0.0, hi).max(floor)
+    };
+    let (cos, sin) = (target.x / distance, target.y / distance);
+    Ok((t * cos, t * sin - 0.5 * p.weight * p.length))
+}
+
 /// First guess (H, L_b) for the line with a laid part: the inextensible catenary with
 /// its vertex at the touchdown. A suspended length l_s rising v has a = (l_s^2 - v^2)/(2v)
 /// and span a asinh(l_s/a); L_b solves L_b + a asinh(l_s / a) = h with l_s = l - L_b.
@@ -753,6 +783,43 @@ mod tests {
     }
 
     #[test]
+    fn taut_line_is_stretched_to_the_pins_at_the_tension_of_its_strain() {
+        // 1000 m between pins at one depth, 999 m unstretched, nearly weightless: a
+        // straight line at strain 1/999, T = EA / 999.
+        let strain = |_: f64, _: f64, t: f64| t / EA;
+        let (bottom, top) = (Vec2::new(0.0, -300.0), Vec2::new(1000.0, -300.0));
+        let c = Catenary::solve(&CatenaryProblem {
+            length: 999.0,
+            bottom,
+            top,
+            weight: 0.1,
+            seabed: None,
+            strain: &strain,
+        })
+        .unwrap();
+        // To 1e-5: the shape is integrated to about 1e-6 m, which the line's axial
+        // stiffness EA / L = 5e5 N/m turns into 0.5 N.
+        let expected = EA * (1000.0 / 999.0 - 1.0);
+        assert!(
+            (c.horizontal_tension() / expected - 1.0).abs() < 1e-5,
+            "{}",
+            c.horizontal_tension()
+        );
+        let nodes = c.nodes(&[0.0, 249.75, 499.5, 749.25, 999.0]);
+        assert!(
+            (nodes[2].x - 500.0).abs() < 1e-6 && (nodes[2].y + 300.0).abs() < 0.03,
+            "{:?}",
+            nodes[2]
+        );
+        // Sag of a taut string, w L^2 / (8 H): 0.025 m.
+        let sag = -300.0 - nodes[2].y;
+        assert!(
+            (sag / (0.1 * 999.0 * 999.0 / (8.0 * expected)) - 1.0).abs() < 0.01,
+            "{sag}"
+        );
+    }
+
+    #[test]
     fn errors() {
         let strain = |_: f64, _: f64, t: f64| t / EA;
         let problem = |length: f64, bottom: Vec2, top: Vec2, seabed| CatenaryProblem {
@@ -764,9 +831,10 @@ mod tests {
             strain: &strain,
         };
         let distance = (TOP - BOTTOM).norm();
+        // Shorter than the pin distance: taut, stretched to it (see taut_line_*).
         for length in [1000.0, distance] {
             let r = Catenary::solve(&problem(length, BOTTOM, TOP, None));
-            assert!(matches!(r, Err(CatenaryError::TooShort { .. })), "{r:?}");
+            assert!(r.is_ok(), "{r:?}");
         }
         // The free shape dips 27 m below the lower pin: a seabed 10 m below it is hit.
         let r = Catenary::solve(&problem(1400.0, BOTTOM, TOP, Some(-565.0)));

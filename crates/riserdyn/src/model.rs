@@ -1017,14 +1017,6 @@ impl Case {
                 );
             }
         }
-        let span = (e.top - e.bottom).norm();
-        if span.is_finite() && r.length.is_finite() && r.length <= span {
-            c.fail(
-                "riser.length",
-                r.length,
-                format!("more than the distance between the pins, {span:.6} m"),
-            );
-        }
         if let Some(m) = &e.bottom_motion {
             c.motion("ends.bottom_motion", m);
         }

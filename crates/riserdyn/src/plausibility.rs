@@ -16,6 +16,10 @@ pub const MICHE_COEFFICIENT: f64 = 0.142;
 /// twice as steep as breaking; between 1 and 2 times it is warned of.
 pub const REFUSED_STEEPNESS: f64 = 2.0;
 
+/// A taut line stretched more than this by its pins is warned of: steel yields at
+/// about 0.2 % strain.
+pub const MAX_QUIET_STRETCH: f64 = 0.005;
+
 /// Fewer implicit steps than this per forcing period leave its response unresolved
 /// (the default step takes 40).
 pub const MIN_STEPS_PER_PERIOD: f64 = 10.0;
@@ -105,6 +109,17 @@ pub fn warnings(case: &Case) -> Vec<String> {
             ));
         }
         out.extend(ramp_warning(key, m));
+    }
+    let distance = (case.ends.top - case.ends.bottom).norm();
+    let stretch = distance / case.riser.length - 1.0;
+    if stretch > MAX_QUIET_STRETCH {
+        out.push(format!(
+            "riser.length = {} m is {:.2} % shorter than the distance between the pins, \
+             {distance:.3} m: the line starts taut, stretched beyond the yield strain of \
+             steel (about 0.2 %)",
+            case.riser.length,
+            100.0 * stretch
+        ));
     }
     if let Some(b) = &case.seabed {
         if b.depth < 0.99 * sea.depth {

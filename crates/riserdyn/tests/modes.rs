@@ -149,3 +149,50 @@ fn free_decay_oscillates_at_the_first_natural_frequency() {
         modes.frequencies[0]
     );
 }
+
+#[test]
+fn a_taut_line_built_from_a_case_has_the_string_frequencies() {
+    // Pins 1000 m apart at one depth, 999 m unstretched: the start is taut, stretched
+    // to the pins at T ≈ EA / 999. Nearly neutrally buoyant (0.1 kg/m of submerged
+    // mass: a sag of 0.25 m, Irvine's λ² = (w L / T)² EA / T = 0.004), no waves, no
+    // contents, little bending: f_n = n / (2 ℓ) sqrt(T / m) with ℓ the stretched
+    // length and m the transverse mass (pipe and added) per stretched length.
+    let mut case = common::paper_case();
+    case.ends.bottom = Vec2::new(0.0, -300.0);
+    case.ends.top = Vec2::new(1000.0, -300.0);
+    case.riser.length = 999.0;
+    case.riser.mesh = Mesh::Uniform { elements: 100 };
+    case.riser.bending_stiffness = 10.0;
+    let displaced = case.sea.density * case.riser.outer_area();
+    case.riser.mass_per_length = displaced + 0.1;
+    case.waves = None;
+    case.contents = Contents::None;
+    case.simulation.start = Start::Static;
+    let sim = Simulation::new(&case).unwrap();
+    let tension = sim.catenary().horizontal_tension();
+    // EA ε, to the 2e-4 the strain law's external-pressure terms add (Poisson's
+    // effect; docs/model.md, "Axial: wall and effective tension").
+    let expected_tension = case.riser.axial_stiffness * (1000.0 / 999.0 - 1.0);
+    assert!((tension / expected_tension - 1.0).abs() < 1e-3, "{tension}");
+    let modes = natural_modes(&case, sim.initial_positions(), 12).unwrap();
+    let transverse: Vec<f64> = modes
+        .frequencies
+        .iter()
+        .zip(&modes.axial_shares)
+        .filter(|(_, &a)| a < 0.5)
+        .map(|(&f, _)| f)
+        .take(4)
+        .collect();
+    let stretched = 1000.0;
+    let mass = (case.riser.mass_per_length + displaced) * 999.0 / stretched;
+    for (k, f) in transverse.iter().enumerate() {
+        let exact = (k + 1) as f64 / (2.0 * stretched) * (tension / mass).sqrt();
+        eprintln!("taut line mode {}: {f:.6} Hz, string {exact:.6} Hz", k + 1);
+        assert!(
+            (f / exact - 1.0).abs() < 0.005,
+            "mode {}: {f} vs {exact}",
+            k + 1
+        );
+    }
+    assert_eq!(transverse.len(), 4);
+}
