@@ -187,6 +187,9 @@ impl Catenary {
         let distance = (p.top - p.bottom).norm();
         let span = p.top.x - p.bottom.x;
         if span.abs() <= 1e-12 * p.length {
+            if p.length <= distance && p.top.y > p.bottom.y {
+                return Catenary::vertical(p);
+            }
             return Err(CatenaryError::VerticalSpan {
                 span,
                 length: p.length,
@@ -243,6 +246,41 @@ impl Catenary {
         )?;
         cat = Catenary::build(p, dir, laid(z), n_laid)?;
         Ok(cat)
+    }
+
+    /// A taut vertical line (a tendon): H = 0 and the bottom's vertical tension V0 > 0
+    /// such that the line, stretched by its strain under V0 + w s, reaches the upper
+    /// pin (bisection: the reach grows with V0). No solution when even V0 → 0 (the
+    /// bottom slack) stretches it past the pin: the weight would buckle the lower part.
+    fn vertical(p: &CatenaryProblem) -> Result<Catenary, CatenaryError> {
+        let rise = p.top.y - p.bottom.y;
+        let trial = |v0: f64| Trial {
+            h: 0.0,
+            v_start: v0,
+            laid: 0.0,
+        };
+        let reach = |v0: f64| shoot(p, 1.0, trial(v0), 0, None).map(|q| q.y - rise);
+        let tiny = 1e-9 * p.weight * p.length;
+        match reach(tiny) {
+            Some(r) if r < 0.0 => {}
+            _ => {
+                return Err(CatenaryError::NoSolution(
+                    "a vertical line this long hangs slack from its upper pin: its weight \
+                     alone stretches it past the lower one",
+                ))
+            }
+        }
+        let mut hi = p.weight * p.length;
+        while reach(hi).is_some_and(|r| r < 0.0) {
+            hi *= 2.0;
+            if !hi.is_finite() || hi > 1e30 {
+                return Err(CatenaryError::NoSolution(
+                    "no tension stretches the line to the distance between the pins",
+                ));
+            }
+        }
+        let v0 = bisect(|v| reach(v).unwrap_or(f64::INFINITY), tiny, hi);
+        Catenary::build(p, 1.0, trial(v0), 0)
     }
 
     /// Integrates the converged trial once more, storing the grid; pins exact.
@@ -817,6 +855,43 @@ mod tests {
             (sag / (0.1 * 999.0 * 999.0 / (8.0 * expected)) - 1.0).abs() < 0.01,
             "{sag}"
         );
+    }
+
+    #[test]
+    fn taut_vertical_line_carries_its_weight_with_the_stretch_of_its_tension() {
+        // A tendon 499 m long between pins 500 m apart, one above the other. With
+        // ε = T / EA and T = T0 + w s: 500 = L + (T0 L + w L² / 2) / EA.
+        let strain = |_: f64, _: f64, t: f64| t / EA;
+        let (w, l) = (200.0, 499.0);
+        let c = Catenary::solve(&CatenaryProblem {
+            length: l,
+            bottom: Vec2::new(10.0, -550.0),
+            top: Vec2::new(10.0, -50.0),
+            weight: w,
+            seabed: None,
+            strain: &strain,
+        })
+        .unwrap();
+        let t0 = (EA * (500.0 - l) - 0.5 * w * l * l) / l;
+        assert!(
+            (c.bottom_tension() / t0 - 1.0).abs() < 1e-5,
+            "{} vs {t0}",
+            c.bottom_tension()
+        );
+        assert!((c.top_tension() - c.bottom_tension() - w * l).abs() < 1e-6 * t0);
+        assert_eq!(c.horizontal_tension(), 0.0);
+        let mid = c.nodes(&[0.0, 0.5 * l, l])[1];
+        assert!((mid.x - 10.0).abs() < 1e-12, "{mid:?}");
+        // Too heavy to be held taut: the same pins with a line 499.99 m long.
+        let r = Catenary::solve(&CatenaryProblem {
+            length: 499.99,
+            bottom: Vec2::new(10.0, -550.0),
+            top: Vec2::new(10.0, -50.0),
+            weight: w,
+            seabed: None,
+            strain: &strain,
+        });
+        assert!(matches!(r, Err(CatenaryError::NoSolution(_))), "{r:?}");
     }
 
     #[test]
