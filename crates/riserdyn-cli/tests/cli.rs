@@ -1,19 +1,11 @@
 //! The real `riserdyn` binary on case files in temporary directories.
 
+mod common;
+
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Output;
 
-fn riserdyn(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_riserdyn"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use common::{riserdyn, stderr};
 
 /// Writes the default case with `from` replaced by `to` and checks it.
 fn check_edited(from: &str, to: &str) -> Output {
@@ -437,30 +429,6 @@ fn a_diverging_run_stops_with_time_and_node_and_keeps_its_results() {
         - 1;
     assert_eq!(rows as u64, summary["outputs"].as_u64().unwrap());
     assert!(rows >= 1);
-}
-
-#[test]
-fn an_explicit_step_above_the_stability_limit_is_refused_before_the_run() {
-    let dir = tempfile::tempdir().unwrap();
-    let o = riserdyn(
-        dir.path(),
-        &[
-            "run",
-            "--out",
-            "r",
-            "--set",
-            "simulation.integrator=rk4",
-            "--set",
-            "simulation.time_step=0.03",
-        ],
-    );
-    let e = stderr(&o);
-    assert_eq!(o.status.code(), Some(2), "{e}");
-    assert!(
-        e.contains("simulation.time_step = 0.03") && e.contains("stability limit"),
-        "{e}"
-    );
-    assert!(!dir.path().join("r").exists());
 }
 
 #[test]

@@ -2,21 +2,13 @@
 //! starts, what is odd is warned of, and no run loses or mixes results (concurrent
 //! runs, SIGINT, SIGTERM, kill -9, a failing re-run).
 
+mod common;
+
 use std::path::Path;
 use std::process::{Child, Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-fn riserdyn(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_riserdyn"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use common::{riserdyn, stderr};
 
 /// `riserdyn run --out r --quiet` with `--set` for each of `sets`.
 fn run_with(dir: &Path, sets: &[&str]) -> Output {
