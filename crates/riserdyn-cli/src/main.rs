@@ -204,6 +204,7 @@ fn layout_of(loaded: &LoadedCase, sim: &Simulation) -> ResultsLayout {
         case_name: loaded.case.name.clone(),
         arc_length_node: sim.arc_lengths(),
         planned_records: usize::try_from(sim.output_times().total()).unwrap_or(usize::MAX),
+        contents: loaded.case.contents.flow().is_some(),
     }
 }
 

@@ -49,6 +49,14 @@ impl Sym2 {
     }
 }
 
+/// The nodes whose nodal loads an evaluation assembles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Nodes {
+    All,
+    /// Node 0 and node N.
+    Pins,
+}
+
 /// Per-element and per-node constants of the discretised riser, and its environment.
 #[derive(Clone, Debug)]
 pub struct RiserSystem {
@@ -307,6 +315,19 @@ impl RiserSystem {
     /// `vel` (m/s), all N + 1 nodes, filling `ws` with element tensions, nodal moments,
     /// the total nodal forces and the nodal mass matrices.
     pub fn evaluate(&self, t: f64, pos: &[Vec2], vel: &[Vec2], ws: &mut Workspace) {
+        self.evaluate_nodes(t, pos, vel, ws, Nodes::All);
+    }
+
+    /// As [`evaluate`](Self::evaluate) for what an output sample needs: every element's
+    /// tensions and contents and every node's moment, but the total force and mass of
+    /// the two pins only (their reactions). The interior nodes' `force` and `mass` in
+    /// `ws` are left incomplete: their weight, Morison loads, seabed and masses, and so
+    /// the water kinematics along the riser, are not evaluated.
+    pub fn evaluate_internal_forces(&self, t: f64, pos: &[Vec2], vel: &[Vec2], ws: &mut Workspace) {
+        self.evaluate_nodes(t, pos, vel, ws, Nodes::Pins);
+    }
+
+    fn evaluate_nodes(&self, t: f64, pos: &[Vec2], vel: &[Vec2], ws: &mut Workspace, nodes: Nodes) {
         let r = &self.riser;
         let n = self.elements();
         let (a_e, a_i) = (r.outer_area(), r.inner_area());
@@ -409,8 +430,13 @@ impl RiserSystem {
         // than between the loads of node after node), then the loads.
         const NODE_BLOCK: usize = 32;
         let mut kinematics = [(Vec2::ZERO, Vec2::ZERO); NODE_BLOCK];
-        for lo in (0..=n).step_by(NODE_BLOCK) {
-            let nodes = lo..(lo + NODE_BLOCK).min(n + 1);
+        let blocks: &mut dyn Iterator<Item = std::ops::Range<usize>> = match nodes {
+            Nodes::All => &mut (0..=n)
+                .step_by(NODE_BLOCK)
+                .map(|lo| lo..(lo + NODE_BLOCK).min(n + 1)),
+            Nodes::Pins => &mut [0..1, n..n + 1].into_iter(),
+        };
+        for nodes in blocks {
             let kinematics = &mut kinematics[..nodes.len()];
             for (k, p) in kinematics.iter_mut().zip(&pos[nodes.clone()]) {
                 *k = water.kinematics(*p);

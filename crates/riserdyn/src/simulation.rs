@@ -209,6 +209,13 @@ impl RiserOde<'_> {
     /// Sets node positions and velocities from the free nodes' displacements `x` (m)
     /// and velocities `v` (m/s) and the pins' paths, and evaluates all loads.
     fn evaluate_at(&mut self, t: f64, x: &[f64], v: &[f64]) {
+        self.set_nodes(t, x, v);
+        self.system.evaluate(t, &self.pos, &self.vel, &mut self.ws);
+    }
+
+    /// Sets node positions and velocities from the free nodes' displacements `x` (m)
+    /// and velocities `v` (m/s) and the pins' paths at time `t` (s).
+    fn set_nodes(&mut self, t: f64, x: &[f64], v: &[f64]) {
         let n = self.system.elements();
         self.pin_states = [self.pins[0].at(t), self.pins[1].at(t)];
         self.pos[0] = self.pin_states[0].position;
@@ -220,7 +227,15 @@ impl RiserOde<'_> {
             self.pos[i] = self.initial[i] + Vec2::new(x[k], x[k + 1]);
             self.vel[i] = Vec2::new(v[k], v[k + 1]);
         }
-        self.system.evaluate(t, &self.pos, &self.vel, &mut self.ws);
+    }
+
+    /// As [`evaluate`](Self::evaluate) for an output sample: tensions, moments and the
+    /// pins' reactions only ([`RiserSystem::evaluate_internal_forces`]).
+    fn evaluate_sample(&mut self, t: f64, y: &[f64]) {
+        let (x, v) = y.split_at(y.len() / 2);
+        self.set_nodes(t, x, v);
+        self.system
+            .evaluate_internal_forces(t, &self.pos, &self.vel, &mut self.ws);
     }
 
     /// Force of each pin on the riser, N: what keeps the end node on its path,
@@ -911,7 +926,7 @@ impl Simulation {
                     counted(&integrator, output_evaluations),
                 ));
             }
-            ode.evaluate(t, integrator.state());
+            ode.evaluate_sample(t, integrator.state());
             output_evaluations += 1;
             if let Err(e) = recorder.record(&ode.sample(t)) {
                 let statistics = counted(&integrator, output_evaluations);

@@ -56,6 +56,10 @@ pub struct ResultsLayout {
     /// attribute `planned_records`). Informative only: a run may record fewer (an
     /// early stop) or more.
     pub planned_records: usize,
+    /// Whether the riser carries contents: without them the contents fields
+    /// (`internal_pressure`, `contents_density`, `contents_velocity`, identically zero)
+    /// are left out of `fields.nc`.
+    pub contents: bool,
 }
 
 impl ResultsLayout {
@@ -64,10 +68,12 @@ impl ResultsLayout {
     pub fn estimated_bytes(&self, with_fields: bool) -> u64 {
         let nodes = self.arc_length_node.len() as u64;
         let records = self.planned_records as u64;
-        // NetCDF: a record of time, 3 node and 5 element variables, f64; the fixed
-        // part: the arc lengths and a header of a few kB.
+        // NetCDF: a record of time, 3 node and 2 element variables, and 3 more element
+        // ones with contents, f64; the fixed part: the arc lengths and a header of a
+        // few kB.
         let fields = if with_fields {
-            let record = 8 * (1 + 3 * nodes + 5 * nodes.saturating_sub(1));
+            let per_element = if self.contents { 5 } else { 2 };
+            let record = 8 * (1 + 3 * nodes + per_element * nodes.saturating_sub(1));
             record
                 .saturating_mul(records)
                 .saturating_add(16 * nodes + 8192)

@@ -10,8 +10,9 @@
 //! - `time(time)` s; `arc_length_node(node)` m, the unstretched arc length from the
 //!   lower pin; `arc_length_element(element)` m, the element midpoints;
 //! - `x`, `y`, `bending_moment` over `(time, node)`; `tension_effective`,
-//!   `tension_wall`, `internal_pressure`, `contents_density`, `contents_velocity`
-//!   over `(time, element)`, each with `units`, `long_name` and a CF `coordinates`
+//!   `tension_wall`, and when the riser carries contents ([`ResultsLayout::contents`])
+//!   `internal_pressure`, `contents_density`, `contents_velocity`, over
+//!   `(time, element)`, each with `units`, `long_name` and a CF `coordinates`
 //!   attribute naming its arc-length variable;
 //! - global attributes `title`, `case_name`, `source`, `Conventions` (CF-1.8), `comment`
 //!   and `planned_records` (the number of outputs the run was set up for).
@@ -79,7 +80,7 @@ enum Along {
 }
 
 /// The record variables besides `time`, in file (and writing) order:
-/// name, dimension, units, long name.
+/// name, dimension, units, long name. The last [`CONTENTS_FIELDS`] are the contents'.
 const FIELDS: [(&str, Along, &str, &str); 8] = [
     ("x", Along::Node, "m", "horizontal position of the node"),
     (
@@ -125,6 +126,16 @@ const FIELDS: [(&str, Along, &str, &str); 8] = [
         "velocity of the contents along the element",
     ),
 ];
+
+/// How many of [`FIELDS`], at its end, describe the contents: identically zero for an
+/// empty riser, and then left out.
+const CONTENTS_FIELDS: usize = 3;
+
+/// The record variables of a file of `layout`.
+fn fields(layout: &ResultsLayout) -> &'static [(&'static str, Along, &'static str, &'static str)] {
+    let skipped = if layout.contents { 0 } else { CONTENTS_FIELDS };
+    &FIELDS[..FIELDS.len() - skipped]
+}
 
 /// State shared by the `netcdf3` writer and [`FieldsNetcdf::create`].
 struct Shared {
@@ -242,7 +253,7 @@ pub(super) fn define(
         "m",
         "unstretched arc length of the element midpoint from the lower pin",
     )?;
-    for (name, along, units, long_name) in FIELDS {
+    for &(name, along, units, long_name) in fields(layout) {
         let (dim, coord) = match along {
             Along::Node => ("node", "arc_length_node"),
             Along::Element => ("element", "arc_length_element"),
@@ -258,6 +269,8 @@ pub(super) fn define(
 pub struct FieldsNetcdf {
     file: AtomicFile,
     nodes: usize,
+    /// The record variables written.
+    fields: &'static [(&'static str, Along, &'static str, &'static str)],
     /// Bytes per record.
     record_size: usize,
     records: usize,
@@ -336,7 +349,14 @@ impl FieldsNetcdf {
             .map(|v| v.chunk_size())
             .sum();
         let elements = nodes - 1;
-        let record_size = 8 * (1 + 3 * nodes + 5 * elements);
+        let values: usize = fields(layout)
+            .iter()
+            .map(|&(_, along, _, _)| match along {
+                Along::Node => nodes,
+                Along::Element => elements,
+            })
+            .sum();
+        let record_size = 8 * (1 + values);
         if records_begin != header_end + fixed as u64 || ds.record_size() != Some(record_size) {
             return Err(io::Error::other(format!(
                 "{}: unexpected netcdf3 layout (records at {records_begin}, header {header_end} \
@@ -350,6 +370,7 @@ impl FieldsNetcdf {
         Ok(Self {
             file,
             nodes,
+            fields: fields(layout),
             record_size,
             records: 0,
             failed: false,
@@ -379,7 +400,7 @@ impl FieldsNetcdf {
         b.clear();
         let mut put = |v: &[f64]| v.iter().for_each(|x| b.extend_from_slice(&x.to_be_bytes()));
         put(&[s.time]);
-        for (name, _, _, _) in FIELDS {
+        for &(name, _, _, _) in self.fields {
             match name {
                 "x" => s.positions.iter().for_each(|p| put(&[p.x])),
                 "y" => s.positions.iter().for_each(|p| put(&[p.y])),

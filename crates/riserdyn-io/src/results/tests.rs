@@ -100,6 +100,7 @@ fn layout(planned: usize) -> ResultsLayout {
         case_name: "unit test riser".into(),
         arc_length_node: vec![0.0, 100.0 / 3.0, 200.0 / 3.0, 100.0],
         planned_records: planned,
+        contents: true,
     }
 }
 
@@ -207,6 +208,58 @@ fn check_netcdf(dir: &Path, samples: &[Owned], planned: usize) {
         let want: Vec<f64> = samples.iter().flat_map(get).collect();
         assert_eq!(bits(&r.read_var_f64(name).unwrap()), bits(&want), "{name}");
     }
+}
+
+#[test]
+fn an_empty_riser_s_fields_leave_the_contents_out() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("out");
+    let layout = ResultsLayout {
+        contents: false,
+        ..layout(3)
+    };
+    let samples: Vec<Owned> = (0..3).map(Owned::new).collect();
+    let mut w = ResultsWriter::create(&dir, &layout).unwrap();
+    for s in &samples {
+        w.record(&s.sample()).unwrap();
+    }
+    w.finish(&json!({"status": "ok"})).unwrap();
+
+    let mut r = FileReader::open(dir.join("fields.nc")).unwrap();
+    let mut names = r.data_set().get_var_names();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "arc_length_element",
+            "arc_length_node",
+            "bending_moment",
+            "tension_effective",
+            "tension_wall",
+            "time",
+            "x",
+            "y"
+        ]
+    );
+    let want: Vec<f64> = samples
+        .iter()
+        .flat_map(|s| s.bending_moment.clone())
+        .collect();
+    assert_eq!(
+        bits(&r.read_var_f64("bending_moment").unwrap()),
+        bits(&want)
+    );
+    let want: Vec<f64> = samples.iter().map(|s| s.time).collect();
+    assert_eq!(bits(&r.read_var_f64("time").unwrap()), bits(&want));
+    // The estimate counts the smaller record.
+    let on_disk = std::fs::metadata(dir.join("fields.nc")).unwrap().len();
+    let with_contents = ResultsLayout {
+        contents: true,
+        ..layout.clone()
+    };
+    let saved = with_contents.estimated_bytes(true) - layout.estimated_bytes(true);
+    assert_eq!(saved, 3 * 3 * 8 * ELEMENTS as u64);
+    assert!(on_disk <= layout.estimated_bytes(true), "{on_disk}");
 }
 
 #[test]

@@ -274,8 +274,9 @@ impl GeneralizedAlpha {
                     &self.saved
                 };
                 let now = &mut self.now;
+                let rate = 1.0 / h;
                 for ((j, a1), a0) in now.jerk.iter_mut().zip(&now.acc).zip(&start.acc) {
-                    *j = (a1 - a0) / h;
+                    *j = (a1 - a0) * rate;
                 }
                 Ok(())
             }
@@ -311,19 +312,24 @@ impl GeneralizedAlpha {
     fn try_step(&mut self, sys: &mut dyn MechanicalSystem, h: f64) -> Result<(), StepFailure> {
         let c = self.coefficients;
         let (bp, gp) = c.primed();
-        let n = self.now.x.len();
         let p = &mut self.now;
         // Predictor: the end acceleration extrapolated from the last step's rate of
         // change (zero on the first step).
         let t = p.t + h;
-        for i in 0..n {
-            let acc_new = p.acc[i] + h * p.jerk[i];
-            let a_new = (c.alpha_f * p.acc[i] - c.alpha_m * p.a[i] + (1.0 - c.alpha_f) * acc_new)
-                / (1.0 - c.alpha_m);
-            p.x[i] += h * p.v[i] + h * h * ((0.5 - c.beta) * p.a[i] + c.beta * a_new);
-            p.v[i] += h * ((1.0 - c.gamma) * p.a[i] + c.gamma * a_new);
-            p.a[i] = a_new;
-            p.acc[i] = acc_new;
+        let inv_m = 1.0 / (1.0 - c.alpha_m);
+        for ((((x, v), a), acc), &jerk) in
+            p.x.iter_mut()
+                .zip(&mut p.v)
+                .zip(&mut p.a)
+                .zip(&mut p.acc)
+                .zip(&p.jerk)
+        {
+            let acc_new = *acc + h * jerk;
+            let a_new = (c.alpha_f * *acc - c.alpha_m * *a + (1.0 - c.alpha_f) * acc_new) * inv_m;
+            *x += h * *v + h * h * ((0.5 - c.beta) * *a + c.beta * a_new);
+            *v += h * ((1.0 - c.gamma) * *a + c.gamma * a_new);
+            *a = a_new;
+            *acc = acc_new;
         }
         p.t = t;
         // Step sizes from differences of grid times differ in their last bits.
@@ -361,18 +367,28 @@ impl GeneralizedAlpha {
                 fresh = true;
             }
             let lu = self.lu.as_ref().expect("factorised above");
-            // S Δ = −r.
-            self.residual.iter_mut().for_each(|r| *r = -*r);
+            // S Δ = −r: the solve of S y = r, then Δ = −y below.
             lu.solve_in_place(&mut self.residual);
             let (mut correction, mut index) = (0.0_f64, 0);
             let scale = bp * h * h;
             let ratio = (1.0 - c.alpha_f) / (1.0 - c.alpha_m);
-            for (i, &d) in self.residual.iter().enumerate() {
-                p.acc[i] += d;
-                p.a[i] += ratio * d;
-                p.x[i] += scale * d;
-                p.v[i] += gp * h * d;
-                let weighted = (scale * d).abs() * self.weights[i];
+            let gph = gp * h;
+            for (i, (((((&y, acc), a), x), v), &w)) in self
+                .residual
+                .iter()
+                .zip(&mut p.acc)
+                .zip(&mut p.a)
+                .zip(&mut p.x)
+                .zip(&mut p.v)
+                .zip(&self.weights)
+                .enumerate()
+            {
+                let d = -y;
+                *acc += d;
+                *a += ratio * d;
+                *x += scale * d;
+                *v += gph * d;
+                let weighted = (scale * d).abs() * w;
                 if weighted > correction || !d.is_finite() {
                     (correction, index) = (weighted, i);
                 }
