@@ -176,8 +176,21 @@ fn load(case: Option<&Path>, overrides: &[String]) -> Result<LoadedCase, Failure
     loaded.map_err(|e| input(anyhow::anyhow!("{e}")))
 }
 
+/// Refuses a case with unusual input ([`LoadedCase::unusual_message`]) unless `force`.
+fn refuse_unusual(loaded: &LoadedCase, force: bool) -> Result<(), Failure> {
+    match loaded.unusual_message() {
+        Some(message) if !force => Err(input(anyhow::anyhow!(
+            "{message}\n(--force runs the case anyway)"
+        ))),
+        _ => Ok(()),
+    }
+}
+
 fn check(case: Option<&Path>, overrides: &[String]) -> Result<(), Failure> {
     let loaded = load(case, overrides)?;
+    if let Some(message) = loaded.unusual_message() {
+        eprintln!("warning: {message}\n(run and study refuse it without --force)");
+    }
     let sim = Simulation::new(&loaded.case).map_err(input)?;
     warn(&sim);
     let layout = layout_of(&loaded, &sim);
@@ -268,6 +281,7 @@ fn run(
     force: bool,
 ) -> Result<(), Failure> {
     let loaded = load(case, overrides)?;
+    refuse_unusual(&loaded, force)?;
     let sim = Simulation::new(&loaded.case).map_err(input)?;
     warn(&sim);
     let layout = layout_of(&loaded, &sim);
@@ -400,6 +414,12 @@ fn run_study(
         CaseLimit::Capped
     };
     let study = load_study(name, limit).map_err(|e| input(anyhow::anyhow!("{e}")))?;
+    for c in &study.cases {
+        refuse_unusual(&c.loaded, force).map_err(|f| Failure {
+            error: f.error.context(format!("case {}", c.name)),
+            ..f
+        })?;
+    }
     let out = out.unwrap_or_else(|| PathBuf::from(format!("study-{}", study.name)));
     let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let stop = stop::StopSignal::install()

@@ -220,9 +220,9 @@ pub fn moment_gradient(arc: &[f64], moment: &[f64], td: f64) -> Option<(f64, f64
 
 /// Samples per wave period when the output interval divides it.
 fn wave_period_samples(c: &CaseOutcome, dt: f64) -> Option<usize> {
-    let w = c.case.waves.as_ref().filter(|w| w.height > 0.0)?;
-    let p = (w.period / dt).round();
-    (p >= 2.0 && (p * dt - w.period).abs() < 1e-6 * w.period).then_some(p as usize)
+    let period = c.case.waves.as_ref()?.regular_period()?;
+    let p = (period / dt).round();
+    (p >= 2.0 && (p * dt - period).abs() < 1e-6 * period).then_some(p as usize)
 }
 
 /// The largest value of `f(summary)` along the riser and where (at `arc`).

@@ -75,8 +75,8 @@ pub struct StudyOutcome {
 /// of model 2), Hz.
 pub fn forcing_frequencies(case: &Case) -> Vec<(String, f64)> {
     let mut f = Vec::new();
-    if let Some(w) = case.waves.as_ref().filter(|w| w.height > 0.0) {
-        f.push(("wave".to_string(), 1.0 / w.period));
+    if let Some(period) = case.waves.as_ref().and_then(|w| w.peak_period()) {
+        f.push(("wave".to_string(), 1.0 / period));
     }
     if let Contents::Slug { model, flow, .. } = &case.contents {
         match model {

@@ -343,7 +343,7 @@ fn run_writes_the_three_results_files() {
     assert_eq!(
         lines.next().unwrap(),
         "time,top_tension_effective,bottom_tension_effective,top_tension_wall,bottom_tension_wall,\
-         top_reaction_x,top_reaction_y,bottom_reaction_x,bottom_reaction_y"
+         top_reaction_x,top_reaction_y,bottom_reaction_x,bottom_reaction_y,wave_elevation"
     );
     assert!(lines.next().unwrap().starts_with("0,"));
     assert_eq!(csv.lines().count(), 1 + 31);

@@ -458,5 +458,7 @@ fn summary_records_where_the_case_came_from() {
         names
     );
     assert_eq!(columns[0].1, "s");
-    assert!(columns[1..].iter().all(|c| c.1 == "N"));
+    let (last, forces) = columns[1..].split_last().unwrap();
+    assert!(forces.iter().all(|c| c.1 == "N"));
+    assert_eq!(last, &("wave_elevation".to_string(), "m".to_string()));
 }

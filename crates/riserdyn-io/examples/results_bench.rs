@@ -75,6 +75,7 @@ fn main() -> Result<(), riserdyn::output::RecordError> {
             contents_velocity: &u,
             bottom_reaction: Vec2::new(-1.0e4, -te[0]),
             top_reaction: Vec2::new(1.0e4, te[n - 1]),
+            wave_elevation: 3.0 * (0.6 * t).cos(),
         })?;
     }
     let written = start.elapsed();

@@ -26,8 +26,9 @@ use std::sync::Arc;
 
 use miette::{LabeledSpan, NamedSource, SourceSpan};
 use riserdyn::model::{
-    AxialDamping, Case, Contents, Current, Ends, Flow, HarmonicMotion, Integrator, Mesh, Riser,
-    Sea, Seabed, Section, Simulation, SlugModel, SlugPhase, Start, WaveTheory, Waves,
+    AxialDamping, Case, Contents, Current, Discretisation, Ends, Flow, HarmonicMotion, Integrator,
+    IrregularSea, Mesh, Riser, Sea, Seabed, Section, Simulation, SlugModel, SlugPhase, Start,
+    WaveComponent, WaveKind, WaveSpectrum, WaveTheory, Waves,
 };
 use riserdyn::Vec2;
 use serde::{Deserialize, Serialize};
@@ -54,6 +55,14 @@ pub mod defaults {
     pub const WAVE_PHASE: f64 = 0.0;
     /// `waves.ramp`, s: no build-up, as in the paper.
     pub const WAVE_RAMP: f64 = 0.0;
+    /// `waves.components` of a spectrum (OrcaFlex's default is 100 per direction; 200
+    /// keeps a 3-hour record from repeating its band structure).
+    pub const WAVE_COMPONENTS: usize = 200;
+    /// `waves.frequency_range` of a spectrum, as multiples of the peak frequency 1/T_p:
+    /// [0.5, 3] holds 99 % of a JONSWAP or Pierson-Moskowitz spectrum's energy.
+    pub const WAVE_FREQUENCY_RANGE: (f64, f64) = (0.5, 3.0);
+    /// `waves.seed`.
+    pub const WAVE_SEED: u64 = 1;
     /// `seabed.normal_stiffness`, N/m³: OrcaFlex's default seabed normal stiffness.
     pub const SEABED_NORMAL_STIFFNESS: f64 = 1e5;
     /// `seabed.normal_damping`, N s/m³.
@@ -125,6 +134,10 @@ pub struct LoadedCase {
     pub origin: String,
     /// The `KEY=VALUE` overrides applied, in order.
     pub overrides: Vec<String>,
+    /// Input that is possible but so unusual that it is more likely a mistake
+    /// ([`riserdyn::plausibility::unusual`]), located: a front end refuses the case
+    /// with [`LoadedCase::unusual_message`] unless the user forces it.
+    pub unusual: Vec<Problem>,
 }
 
 /// The embedded default case, the paper's riser (`cases/default.toml`); also the
@@ -166,11 +179,13 @@ pub fn load_case_str(
         }
     })?;
     let file_contents = ContentsChoice::of_document(document.get_ref());
+    let file_waves = wave_kind_of_document(document.get_ref());
     let mut set_by = Vec::new();
     for (index, o) in overrides.iter().enumerate() {
         o.apply(document.get_mut(), index, &mut set_by)?;
     }
     drop_replaced_contents_keys(document.get_mut(), file_contents, &set_by);
+    drop_replaced_wave_keys(document.get_mut(), file_waves, &set_by);
     let locator = Locator::new(text, document.get_ref(), &overrides, set_by);
     let invalid = |problems: Vec<Problem>| invalid(origin, text, problems);
 
@@ -181,11 +196,21 @@ pub fn load_case_str(
         Ok(case) => {
             let resolved = serde_json::to_value(RawCase::resolved(&case))
                 .expect("a resolved case serialises to JSON");
+            let unusual = riserdyn::plausibility::unusual(&case)
+                .into_iter()
+                .map(|p| Problem {
+                    location: locator.locate(&p.key),
+                    message: format!("expected {}", p.expected),
+                    value: Some(p.value),
+                    key: p.key,
+                })
+                .collect();
             Ok(LoadedCase {
                 case,
                 resolved,
                 origin: origin.to_string(),
                 overrides: given,
+                unusual,
             })
         }
         Err(mut problems) => {
@@ -194,6 +219,14 @@ pub fn load_case_str(
             }
             Err(invalid(problems))
         }
+    }
+}
+
+impl LoadedCase {
+    /// The message refusing the case's unusual input (None: there is none), naming the
+    /// origin, each key with its line, its value and the usual range.
+    pub fn unusual_message(&self) -> Option<String> {
+        (!self.unusual.is_empty()).then(|| render_problems(&self.origin, &self.unusual))
     }
 }
 
@@ -468,9 +501,47 @@ const KEYS: &[(&str, &str)] = &[
     ("sea.gravity", "a number > 0 (m/s^2)"),
     ("sea.depth", "a number > 0 (m)"),
     ("waves", "a table [waves]"),
+    (
+        "waves.kind",
+        "one of \"regular\", \"jonswap\", \"pierson-moskowitz\", \"spectrum\", \"components\"",
+    ),
     ("waves.height", "a number ≥ 0, crest to trough (m)"),
     ("waves.period", "a number > 0 (s)"),
     ("waves.phase", "a finite number (rad)"),
+    ("waves.significant_height", "a number > 0, H_s = 4 √m0 (m)"),
+    ("waves.peak_period", "a number > 0 (s)"),
+    (
+        "waves.gamma",
+        "a number in [1, 7], the JONSWAP peak enhancement factor (-)",
+    ),
+    (
+        "waves.components",
+        "an integer ≥ 1, the number of components of the spectrum",
+    ),
+    (
+        "waves.frequency_range",
+        "a range [f_lo, f_hi] (Hz), 0 < f_lo < f_hi",
+    ),
+    (
+        "waves.discretisation",
+        "one of \"equal-energy\", \"random\"",
+    ),
+    (
+        "waves.seed",
+        "a non-negative integer, the seed of the random phases",
+    ),
+    (
+        "waves.spectrum_table",
+        "an array of [f (Hz), S (m²/Hz)] pairs, f increasing",
+    ),
+    (
+        "waves.component_table",
+        "an array of [amplitude (m), period (s), phase (rad)] triples",
+    ),
+    (
+        "waves.elevation_x",
+        "a number, the x of the elevation output (m)",
+    ),
     ("waves.theory", "one of \"deep\", \"finite\""),
     ("waves.ramp", "a number ≥ 0 (s)"),
     ("current", "a table [current]"),
@@ -1003,22 +1074,27 @@ impl RawDamping {
     }
 }
 
-/// Two numbers, `[x, y]` or `[y, u]`: an array of any other length is refused (serde's
-/// `[f64; 2]` would drop a third entry without a word).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(transparent)]
-struct Pair([f64; 2]);
+/// N numbers: `[x, y]`, `[y, u]`, `[f, S]`, `[a, T, φ]`. An array of any other length
+/// is refused (serde's `[f64; N]` would drop an extra entry without a word).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Numbers<const N: usize>([f64; N]);
 
-impl<'de> Deserialize<'de> for Pair {
+impl<const N: usize> Serialize for Numbers<N> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.0.as_slice().serialize(s)
+    }
+}
+
+/// Two numbers.
+type Pair = Numbers<2>;
+
+impl<'de, const N: usize> Deserialize<'de> for Numbers<N> {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let v = Vec::<f64>::deserialize(d)?;
-        match v[..] {
-            [a, b] => Ok(Pair([a, b])),
-            _ => Err(serde::de::Error::invalid_length(
-                v.len(),
-                &"an array of 2 numbers",
-            )),
-        }
+        let expected = format!("an array of {N} numbers");
+        v.try_into()
+            .map(Numbers)
+            .map_err(|v: Vec<f64>| serde::de::Error::invalid_length(v.len(), &expected.as_str()))
     }
 }
 
@@ -1063,15 +1139,194 @@ struct RawSea {
 #[serde(deny_unknown_fields)]
 struct RawWaves {
     #[serde(skip_serializing_if = "Option::is_none")]
+    kind: Option<RawWaveKind>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     height: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     period: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     phase: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    significant_height: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    peak_period: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    gamma: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    components: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    frequency_range: Option<Pair>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    discretisation: Option<RawDiscretisation>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    seed: Option<u64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    spectrum_table: Option<Vec<Pair>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    component_table: Option<Vec<Numbers<3>>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     theory: Option<RawTheory>,
     #[serde(skip_serializing_if = "Option::is_none")]
     ramp: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    elevation_x: Option<f64>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+enum RawWaveKind {
+    Regular,
+    Jonswap,
+    PiersonMoskowitz,
+    Spectrum,
+    Components,
+}
+
+impl RawWaveKind {
+    fn name(self) -> &'static str {
+        match self {
+            RawWaveKind::Regular => "regular",
+            RawWaveKind::Jonswap => "jonswap",
+            RawWaveKind::PiersonMoskowitz => "pierson-moskowitz",
+            RawWaveKind::Spectrum => "spectrum",
+            RawWaveKind::Components => "components",
+        }
+    }
+}
+
+/// The kinds of waves a key of `[waves]` applies to (None: every kind).
+fn wave_key_owners(leaf: &str) -> Option<&'static [RawWaveKind]> {
+    use RawWaveKind::*;
+    const SPECTRA: &[RawWaveKind] = &[Jonswap, PiersonMoskowitz, Spectrum];
+    Some(match leaf {
+        "height" | "period" | "phase" => &[Regular],
+        "significant_height" | "peak_period" => &[Jonswap, PiersonMoskowitz],
+        "gamma" => &[Jonswap],
+        "components" | "frequency_range" | "discretisation" | "seed" => SPECTRA,
+        "spectrum_table" => &[Spectrum],
+        "component_table" => &[Components],
+        _ => return None,
+    })
+}
+
+/// The wave kind a document's `[waves]` chooses (None: no `[waves]`, or a kind that is
+/// not one: the schema reports it).
+fn wave_kind_of_document(document: &DeTable<'_>) -> Option<RawWaveKind> {
+    let Some(DeValue::Table(waves)) = document.get("waves").map(Spanned::get_ref) else {
+        return None;
+    };
+    match waves.get("kind").map(Spanned::get_ref) {
+        None => Some(RawWaveKind::Regular),
+        Some(DeValue::String(s)) => {
+            serde_json::from_value(serde_json::Value::String(s.to_string())).ok()
+        }
+        Some(_) => None,
+    }
+}
+
+/// When an override changes `waves.kind`, the keys of `[waves]` written in the text for
+/// the text's kind that do not apply to the new one are left out (as for the contents
+/// model): `--set waves.kind=jonswap` works on a case with a regular wave.
+fn drop_replaced_wave_keys(
+    document: &mut DeTable<'_>,
+    file: Option<RawWaveKind>,
+    set_by: &[(String, usize)],
+) {
+    let Some(chosen) = wave_kind_of_document(document) else {
+        return;
+    };
+    if file.is_none_or(|f| f == chosen) {
+        return;
+    }
+    let Some(DeValue::Table(waves)) = document.get_mut("waves").map(Spanned::get_mut) else {
+        return;
+    };
+    let replaced: Vec<String> = waves
+        .iter()
+        .map(|(k, _)| k.get_ref().to_string())
+        .filter(|k| {
+            wave_key_owners(k).is_some_and(|o| !o.contains(&chosen))
+                && !set_by.iter().any(|(s, _)| *s == format!("waves.{k}"))
+        })
+        .collect();
+    for k in replaced {
+        waves.remove(k.as_str());
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+enum RawDiscretisation {
+    EqualEnergy,
+    Random,
+}
+
+impl RawWaves {
+    /// Every key of `w`, defaults filled in.
+    fn resolved(w: &Waves) -> Self {
+        let mut raw = RawWaves {
+            theory: Some(match w.theory {
+                WaveTheory::Deep => RawTheory::Deep,
+                WaveTheory::Finite => RawTheory::Finite,
+            }),
+            ramp: Some(w.ramp),
+            elevation_x: w.elevation_x,
+            ..RawWaves::default()
+        };
+        let sea = match &w.kind {
+            WaveKind::Regular {
+                height,
+                period,
+                phase,
+            } => {
+                raw.kind = Some(RawWaveKind::Regular);
+                (raw.height, raw.period, raw.phase) = (Some(*height), Some(*period), Some(*phase));
+                return raw;
+            }
+            WaveKind::Irregular(sea) => sea,
+        };
+        match &sea.spectrum {
+            WaveSpectrum::Jonswap {
+                significant_height,
+                peak_period,
+                gamma,
+            } => {
+                raw.kind = Some(RawWaveKind::Jonswap);
+                raw.significant_height = Some(*significant_height);
+                raw.peak_period = Some(*peak_period);
+                raw.gamma = Some(*gamma);
+            }
+            WaveSpectrum::PiersonMoskowitz {
+                significant_height,
+                peak_period,
+            } => {
+                raw.kind = Some(RawWaveKind::PiersonMoskowitz);
+                raw.significant_height = Some(*significant_height);
+                raw.peak_period = Some(*peak_period);
+            }
+            WaveSpectrum::Table(points) => {
+                raw.kind = Some(RawWaveKind::Spectrum);
+                raw.spectrum_table = Some(points.iter().map(|&(f, s)| Numbers([f, s])).collect());
+            }
+            WaveSpectrum::Components(list) => {
+                raw.kind = Some(RawWaveKind::Components);
+                raw.component_table = Some(
+                    list.iter()
+                        .map(|c| Numbers([c.amplitude, c.period, c.phase]))
+                        .collect(),
+                );
+                return raw;
+            }
+        }
+        raw.components = Some(sea.components);
+        raw.frequency_range = Some(Numbers([sea.frequency_range.0, sea.frequency_range.1]));
+        raw.discretisation = Some(match sea.discretisation {
+            Discretisation::EqualEnergy => RawDiscretisation::EqualEnergy,
+            Discretisation::Random => RawDiscretisation::Random,
+        });
+        raw.seed = Some(sea.seed);
+        raw
+    }
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, Serialize)]
@@ -1414,12 +1669,12 @@ impl RawIntegrator {
     }
 }
 
-fn point(Pair([x, y]): Pair) -> Vec2 {
+fn point(Numbers([x, y]): Pair) -> Vec2 {
     Vec2::new(x, y)
 }
 
 fn pair(p: Vec2) -> Pair {
-    Pair([p.x, p.y])
+    Numbers([p.x, p.y])
 }
 
 impl RawMotion {
@@ -1600,18 +1855,9 @@ impl RawCase {
                 gravity: Some(case.sea.gravity),
                 depth: Some(case.sea.depth),
             },
-            waves: case.waves.as_ref().map(|w| RawWaves {
-                height: Some(w.height),
-                period: Some(w.period),
-                phase: Some(w.phase),
-                theory: Some(match w.theory {
-                    WaveTheory::Deep => RawTheory::Deep,
-                    WaveTheory::Finite => RawTheory::Finite,
-                }),
-                ramp: Some(w.ramp),
-            }),
+            waves: case.waves.as_ref().map(RawWaves::resolved),
             current: case.current.as_ref().map(|c| RawCurrent {
-                profile: Some(c.profile.iter().map(|&(y, u)| Pair([y, u])).collect()),
+                profile: Some(c.profile.iter().map(|&(y, u)| Numbers([y, u])).collect()),
             }),
             seabed: case.seabed.as_ref().map(|b| RawSeabed {
                 depth: Some(b.depth),
@@ -1656,7 +1902,7 @@ impl Conversion {
     }
 
     fn point(&mut self, key: &str, value: Option<Pair>) -> Vec2 {
-        point(self.required(key, value, Pair([f64::NAN; 2])))
+        point(self.required(key, value, Numbers([f64::NAN; 2])))
     }
 
     fn motion(&mut self, key: &str, m: Option<RawMotion>) -> Option<HarmonicMotion> {
@@ -1676,7 +1922,7 @@ impl Conversion {
     fn foreign(
         &mut self,
         key: &str,
-        value: Option<f64>,
+        value: Option<impl std::fmt::Display>,
         selector: &str,
         owners: &[&str],
         used: &str,
@@ -1697,6 +1943,120 @@ impl Conversion {
                 ),
                 location: Location::Unknown,
             });
+        }
+    }
+
+    /// The waves of the chosen kind, with its defaults; every key given that does not
+    /// apply to the kind is a problem.
+    fn waves(&mut self, w: RawWaves) -> Waves {
+        use RawWaveKind::*;
+        let kind = w.kind.unwrap_or(Regular);
+        let given = serde_json::to_value(&w).expect("raw waves serialise to JSON");
+        for (leaf, value) in given.as_object().into_iter().flatten() {
+            let Some(owners) = wave_key_owners(leaf) else {
+                continue;
+            };
+            if !owners.contains(&kind) {
+                let names: Vec<&str> = owners.iter().map(|o| o.name()).collect();
+                let value = match value {
+                    serde_json::Value::String(s) => format!("\"{s}\""),
+                    serde_json::Value::Array(rows) if rows.iter().all(|r| r.is_array()) => {
+                        format!("a table of {} rows", rows.len())
+                    }
+                    v => v.to_string(),
+                };
+                self.foreign(
+                    &format!("waves.{leaf}"),
+                    Some(value),
+                    "waves.kind",
+                    &names,
+                    kind.name(),
+                );
+            }
+        }
+        let theory = match w.theory.unwrap_or(RawTheory::Deep) {
+            RawTheory::Deep => WaveTheory::Deep,
+            RawTheory::Finite => WaveTheory::Finite,
+        };
+        let ramp = w.ramp.unwrap_or(defaults::WAVE_RAMP);
+        let regular = |c: &mut Self| WaveKind::Regular {
+            height: c.number("waves.height", w.height),
+            period: c.number("waves.period", w.period),
+            phase: w.phase.unwrap_or(defaults::WAVE_PHASE),
+        };
+        let spectrum = match kind {
+            Regular => {
+                return Waves {
+                    kind: regular(self),
+                    theory,
+                    ramp,
+                    elevation_x: w.elevation_x,
+                }
+            }
+            Jonswap => {
+                let significant_height =
+                    self.number("waves.significant_height", w.significant_height);
+                let peak_period = self.number("waves.peak_period", w.peak_period);
+                WaveSpectrum::Jonswap {
+                    significant_height,
+                    peak_period,
+                    gamma: w.gamma.unwrap_or_else(|| {
+                        riserdyn::environment::spectrum::default_gamma(
+                            significant_height,
+                            peak_period,
+                        )
+                    }),
+                }
+            }
+            PiersonMoskowitz => WaveSpectrum::PiersonMoskowitz {
+                significant_height: self.number("waves.significant_height", w.significant_height),
+                peak_period: self.number("waves.peak_period", w.peak_period),
+            },
+            Spectrum => WaveSpectrum::Table(
+                self.required("waves.spectrum_table", w.spectrum_table, Vec::new())
+                    .into_iter()
+                    .map(|Numbers([f, s])| (f, s))
+                    .collect(),
+            ),
+            Components => WaveSpectrum::Components(
+                self.required("waves.component_table", w.component_table, Vec::new())
+                    .into_iter()
+                    .map(|Numbers([amplitude, period, phase])| WaveComponent {
+                        amplitude,
+                        period,
+                        phase,
+                    })
+                    .collect(),
+            ),
+        };
+        // A spectrum's default range follows its peak; a table's is the table's.
+        let frequency_range = match (&w.frequency_range, &spectrum) {
+            (Some(Numbers([lo, hi])), _) => (*lo, *hi),
+            (None, WaveSpectrum::Table(points)) => (
+                points.first().map_or(f64::NAN, |p| p.0).max(1e-6),
+                points.last().map_or(f64::NAN, |p| p.0),
+            ),
+            (None, WaveSpectrum::Jonswap { peak_period, .. })
+            | (None, WaveSpectrum::PiersonMoskowitz { peak_period, .. }) => {
+                let (lo, hi) = defaults::WAVE_FREQUENCY_RANGE;
+                (lo / peak_period, hi / peak_period)
+            }
+            (None, WaveSpectrum::Components(_)) => (f64::NAN, f64::NAN),
+        };
+        Waves {
+            kind: WaveKind::Irregular(IrregularSea {
+                spectrum,
+                components: w.components.unwrap_or(defaults::WAVE_COMPONENTS),
+                frequency_range,
+                discretisation: match w.discretisation.unwrap_or(RawDiscretisation::EqualEnergy) {
+                    RawDiscretisation::EqualEnergy => Discretisation::EqualEnergy,
+                    RawDiscretisation::Random => Discretisation::Random,
+                },
+                seed: w.seed.unwrap_or(defaults::WAVE_SEED),
+            }),
+            theory,
+            ramp,
+            elevation_x: w.elevation_x,
         }
     }
 
@@ -1904,21 +2264,12 @@ impl TryFrom<RawCase> for Case {
             gravity: raw.sea.gravity.unwrap_or(defaults::GRAVITY),
             depth: raw.sea.depth.unwrap_or(-ends.bottom.y),
         };
-        let waves = raw.waves.map(|w| Waves {
-            height: c.number("waves.height", w.height),
-            period: c.number("waves.period", w.period),
-            phase: w.phase.unwrap_or(defaults::WAVE_PHASE),
-            theory: match w.theory.unwrap_or(RawTheory::Deep) {
-                RawTheory::Deep => WaveTheory::Deep,
-                RawTheory::Finite => WaveTheory::Finite,
-            },
-            ramp: w.ramp.unwrap_or(defaults::WAVE_RAMP),
-        });
+        let waves = raw.waves.map(|w| c.waves(w));
         let current = raw.current.map(|cur| Current {
             profile: c
                 .required("current.profile", cur.profile, Vec::new())
                 .into_iter()
-                .map(|Pair([y, u])| (y, u))
+                .map(|Numbers([y, u])| (y, u))
                 .collect(),
         });
         let seabed = raw.seabed.map(|b| Seabed {
@@ -2160,11 +2511,14 @@ output_interval = 0.1
                 depth: 555.0,
             },
             waves: Some(Waves {
-                height: 6.0,
-                period: 10.0,
-                phase: 0.0,
+                kind: WaveKind::Regular {
+                    height: 6.0,
+                    period: 10.0,
+                    phase: 0.0,
+                },
                 theory: WaveTheory::Deep,
                 ramp: 20.0,
+                elevation_x: None,
             }),
             current: None,
             seabed: None,
@@ -2283,11 +2637,14 @@ output_interval = 0.1
         assert_eq!(
             c.waves,
             Some(Waves {
-                height: 3.0,
-                period: 9.0,
-                phase: 0.0,
+                kind: WaveKind::Regular {
+                    height: 3.0,
+                    period: 9.0,
+                    phase: 0.0,
+                },
                 theory: WaveTheory::Deep,
-                ramp: 0.0
+                ramp: 0.0,
+                elevation_x: None,
             })
         );
         assert_eq!(
@@ -2465,7 +2822,27 @@ output_interval = 0.1
             &["riser.damping=material", "riser.axial_damping=2e6"],
             &["riser.damping=rayleigh", "riser.rayleigh_stiffness=0.004"],
         ];
-        for overrides in CONTENTS_VARIANTS.iter().chain(&riser_variants) {
+        let wave_variants: [&[&str]; 3] = [
+            &[
+                "waves.kind=jonswap",
+                "waves.significant_height=2",
+                "waves.peak_period=8",
+                "waves.elevation_x=10",
+            ],
+            &[
+                "waves.kind=spectrum",
+                "waves.spectrum_table=[[0.05, 0], [0.1, 1], [0.2, 0]]",
+            ],
+            &[
+                "waves.kind=components",
+                "waves.component_table=[[1, 8, 0.5]]",
+            ],
+        ];
+        for overrides in CONTENTS_VARIANTS
+            .iter()
+            .chain(&riser_variants)
+            .chain(&wave_variants)
+        {
             let loaded = load(&text, overrides).unwrap();
             let resolved = serde_json::to_value(RawCase::resolved(&loaded.case)).unwrap();
             json_keys("", &resolved, &mut keys);
@@ -3332,7 +3709,7 @@ output_interval = 0.1
         )
         .unwrap();
         let c = &loaded.case;
-        assert_eq!(c.waves.as_ref().unwrap().height, 0.0);
+        assert!(c.waves.as_ref().unwrap().is_calm());
         assert_eq!(
             c.simulation.integrator,
             Integrator::DormandPrince {
@@ -3413,7 +3790,7 @@ output_interval = 0.1
         let loaded =
             load_case_file(&path, &["waves.height=1".into(), "waves.period=7".into()]).unwrap();
         assert_eq!(loaded.case.name, "deep-riser");
-        assert_eq!(loaded.case.waves.unwrap().period, 7.0);
+        assert_eq!(loaded.case.waves.unwrap().regular_period(), Some(7.0));
 
         let e = load_case_file(&dir.path().join("absent.toml"), &[]).unwrap_err();
         assert!(matches!(e, CaseError::Read { .. }));

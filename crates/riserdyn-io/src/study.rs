@@ -713,7 +713,7 @@ mod tests {
             let longest = case.riser.element_lengths().into_iter().fold(0.0, f64::max);
             assert!(longest <= 6.0 / 1.40 / 4.0, "{} {longest}", c.name);
             assert_eq!(case.seabed.is_some(), k >= 101, "{}", c.name);
-            assert!(case.waves.as_ref().is_none_or(|w| w.height == 0.0));
+            assert!(case.waves.as_ref().is_none_or(|w| w.is_calm()));
         }
     }
 
@@ -812,7 +812,16 @@ mod tests {
         )
         .unwrap();
         assert_eq!(t.cases[1].name, "t_T-long");
-        assert_eq!(t.cases[1].loaded.case.waves.as_ref().unwrap().period, 10.0);
+        assert_eq!(
+            t.cases[1]
+                .loaded
+                .case
+                .waves
+                .as_ref()
+                .unwrap()
+                .regular_period(),
+            Some(10.0)
+        );
         let e = sweep_study(
             "[[sweep]]\nname = \"t\"\nparameters = [\n\
              { key = \"waves.period\", values = [8.0, 10.0], tags = [\"short\"] },\n]\n",

@@ -854,7 +854,7 @@ const NUMERICS: [Change; 8] = [
     ("no waves", |c| {
         c.waves
             .as_ref()
-            .filter(|w| w.height > 0.0)
+            .filter(|w| !w.is_calm())
             .map(|_| vec!["waves.height=0".into()])
     }),
 ];

@@ -9,6 +9,7 @@
 //! (eq. 13), and the seabed (eq. 23, Fig. 5). Distributed loads and masses use the
 //! unstretched length (mass and, with ν = 0.5, the wall's volume are conserved).
 
+use crate::environment::irregular::WaveCache;
 use crate::environment::Environment;
 use crate::loads::axial::{effective_tension, external_pressure, strain, wall_tension};
 use crate::loads::bending::{bending_moment, shear_force, turning_angle};
@@ -106,6 +107,10 @@ pub struct Workspace {
     pub force: Vec<Vec2>,
     /// Nodal mass matrices, kg.
     pub mass: Vec<Sym2>,
+    /// Water velocity (m/s) and acceleration (m/s²) at each node.
+    pub water: Vec<(Vec2, Vec2)>,
+    /// The irregular sea's per-node state ([`crate::environment::irregular`]).
+    pub wave_cache: WaveCache,
 }
 
 impl Workspace {
@@ -121,6 +126,8 @@ impl Workspace {
             moment: vec![0.0; n + 1],
             force: vec![Vec2::ZERO; n + 1],
             mass: vec![Sym2::default(); n + 1],
+            water: vec![(Vec2::ZERO, Vec2::ZERO); n + 1],
+            wave_cache: WaveCache::default(),
         }
     }
 }
@@ -405,7 +412,6 @@ impl RiserSystem {
         );
         let added_mass_per_length = rho * ca * a_e;
         let nu = r.poisson_ratio;
-        let water = self.environment.at_time(t);
         // The half element `j` of node `i`: drag and inertia on its normal relative
         // velocity and water acceleration, added mass, half the contents.
         let half_element = |j: usize, relative: Vec2, a_w: Vec2, f: &mut Vec2, mass: &mut Sym2| {
@@ -425,61 +431,55 @@ impl RiserSystem {
             mass.xx += 0.5 * contents[j].mass;
             mass.yy += 0.5 * contents[j].mass;
         };
-        // A block of nodes at a time: first the water kinematics at each (a long chain
-        // of dependent operations per node, which overlap when run back to back rather
-        // than between the loads of node after node), then the loads.
-        const NODE_BLOCK: usize = 32;
-        let mut kinematics = [(Vec2::ZERO, Vec2::ZERO); NODE_BLOCK];
-        let blocks: &mut dyn Iterator<Item = std::ops::Range<usize>> = match nodes {
-            Nodes::All => &mut (0..=n)
-                .step_by(NODE_BLOCK)
-                .map(|lo| lo..(lo + NODE_BLOCK).min(n + 1)),
-            Nodes::Pins => &mut [0..1, n..n + 1].into_iter(),
+        // First the water kinematics at every node (a long chain of dependent operations
+        // per node, which overlap when run back to back rather than between the loads
+        // of node after node), then the loads.
+        let ranges = match nodes {
+            Nodes::All => [0..n + 1, 0..0],
+            Nodes::Pins => [0..1, n..n + 1],
         };
-        for nodes in blocks {
-            let kinematics = &mut kinematics[..nodes.len()];
-            for (k, p) in kinematics.iter_mut().zip(&pos[nodes.clone()]) {
-                *k = water.kinematics(*p);
+        let nodes = ranges.iter().flat_map(|r| r.clone());
+        self.environment
+            .node_kinematics(t, pos, nodes.clone(), &mut ws.wave_cache, &mut ws.water);
+        for i in nodes {
+            let (u_w, a_w) = ws.water[i];
+            let mut f = Vec2::new(0.0, -self.weight_per_length * tributary[i]);
+            let m = node_mass[i];
+            let mut mass = Sym2 {
+                xx: m,
+                xy: 0.0,
+                yy: m,
+            };
+            let relative = u_w - vel[i];
+            if i > 0 {
+                half_element(i - 1, relative, a_w, &mut f, &mut mass);
             }
-            for (i, &(u_w, a_w)) in nodes.zip(kinematics.iter()) {
-                let mut f = Vec2::new(0.0, -self.weight_per_length * tributary[i]);
-                let m = node_mass[i];
-                let mut mass = Sym2 {
-                    xx: m,
-                    xy: 0.0,
-                    yy: m,
-                };
-                let relative = u_w - vel[i];
-                if i > 0 {
-                    half_element(i - 1, relative, a_w, &mut f, &mut mass);
-                }
-                if i < n {
-                    half_element(i, relative, a_w, &mut f, &mut mass);
-                }
-                if self.coriolis {
-                    f += self.coriolis_force(i, vel, ws);
-                }
-                if let Some(b) = &self.seabed {
-                    let penetration = -b.depth - pos[i].y;
-                    let normal = normal_reaction(
-                        b.normal_stiffness,
-                        b.normal_damping,
-                        d_e,
-                        tributary[i],
-                        penetration,
-                        vel[i].y,
-                    );
-                    f.y += normal;
-                    f.x += friction(
-                        b.friction_coefficient,
-                        normal,
-                        vel[i].x,
-                        b.friction_velocity,
-                    );
-                }
-                ws.force[i] += f;
-                ws.mass[i] = mass;
+            if i < n {
+                half_element(i, relative, a_w, &mut f, &mut mass);
             }
+            if self.coriolis {
+                f += self.coriolis_force(i, vel, ws);
+            }
+            if let Some(b) = &self.seabed {
+                let penetration = -b.depth - pos[i].y;
+                let normal = normal_reaction(
+                    b.normal_stiffness,
+                    b.normal_damping,
+                    d_e,
+                    tributary[i],
+                    penetration,
+                    vel[i].y,
+                );
+                f.y += normal;
+                f.x += friction(
+                    b.friction_coefficient,
+                    normal,
+                    vel[i].x,
+                    b.friction_velocity,
+                );
+            }
+            ws.force[i] += f;
+            ws.mass[i] = mass;
         }
     }
 

@@ -261,19 +261,180 @@ pub enum WaveTheory {
     Finite,
 }
 
-/// A regular (monochromatic) Airy wave travelling in +x.
+/// The sea's waves, travelling in +x: a regular wave or an irregular sea, linear
+/// (Airy) theory.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Waves {
-    /// Wave height H (crest to trough), m (≥ 0). Paper: 6.
-    pub height: f64,
-    /// Wave period T, s (> 0). Paper: 10.
-    pub period: f64,
-    /// Phase φ, rad, in the paper's eq. 13 convention cos(k x − ω t + φ).
-    pub phase: f64,
+    /// Regular or irregular.
+    pub kind: WaveKind,
     /// Theory for the kinematics.
     pub theory: WaveTheory,
     /// Duration of a smooth build-up of the wave amplitude, s (≥ 0; 0: none, the paper).
     pub ramp: f64,
+    /// Horizontal position x at which the elevation is written out, m (None: the top
+    /// pin's x).
+    pub elevation_x: Option<f64>,
+}
+
+/// A regular wave or an irregular sea.
+#[derive(Clone, Debug, PartialEq)]
+pub enum WaveKind {
+    /// A regular (monochromatic) Airy wave, η = (H/2) cos(k x − ω t + φ).
+    Regular {
+        /// Wave height H (crest to trough), m (≥ 0). Paper: 6.
+        height: f64,
+        /// Wave period T, s (> 0). Paper: 10.
+        period: f64,
+        /// Phase φ, rad, in the paper's eq. 13 convention cos(k x − ω t + φ).
+        phase: f64,
+    },
+    /// A sum of Airy components (docs/model.md, "Irregular seas").
+    Irregular(IrregularSea),
+}
+
+/// An irregular sea: a spectrum and how it becomes components, or the components.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IrregularSea {
+    /// The spectrum, or the explicit components.
+    pub spectrum: WaveSpectrum,
+    /// Number of components of a spectrum (≥ 1).
+    pub components: usize,
+    /// Frequency range of a spectrum's components, (f_lo, f_hi) Hz, 0 < f_lo < f_hi.
+    pub frequency_range: (f64, f64),
+    /// How a spectrum becomes components.
+    pub discretisation: Discretisation,
+    /// Seed of the random phases (and frequencies).
+    pub seed: u64,
+}
+
+/// A wave spectrum (one-sided, m²/Hz), or explicit components.
+#[derive(Clone, Debug, PartialEq)]
+pub enum WaveSpectrum {
+    /// JONSWAP (DNV-RP-C205 eq. 3.5.5.2).
+    Jonswap {
+        /// Significant wave height H_s, m (> 0).
+        significant_height: f64,
+        /// Peak period T_p, s (> 0).
+        peak_period: f64,
+        /// Peak enhancement factor γ (-), 1 to 7.
+        gamma: f64,
+    },
+    /// Pierson-Moskowitz (DNV-RP-C205 eq. 3.5.5.1).
+    PiersonMoskowitz {
+        /// Significant wave height H_s, m (> 0).
+        significant_height: f64,
+        /// Peak period T_p, s (> 0).
+        peak_period: f64,
+    },
+    /// A table of (frequency f in Hz, density S in m²/Hz), f increasing, linear between
+    /// points and zero outside them.
+    Table(Vec<(f64, f64)>),
+    /// The components themselves.
+    Components(Vec<WaveComponent>),
+}
+
+/// How a spectrum becomes components.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Discretisation {
+    /// Bands of equal energy, each component at its band's mean frequency.
+    EqualEnergy,
+    /// Bands of equal width, each component at a random frequency in its band.
+    Random,
+}
+
+/// One Airy component of an irregular sea, η = a cos(k x − ω t + φ).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WaveComponent {
+    /// Amplitude a, m (≥ 0).
+    pub amplitude: f64,
+    /// Period T = 2π/ω, s (> 0).
+    pub period: f64,
+    /// Phase φ, rad.
+    pub phase: f64,
+}
+
+impl Waves {
+    /// Whether the sea is flat: a regular wave of zero height, or no energy.
+    pub fn is_calm(&self) -> bool {
+        match &self.kind {
+            WaveKind::Regular { height, .. } => *height <= 0.0,
+            WaveKind::Irregular(sea) => sea.is_calm(),
+        }
+    }
+
+    /// The regular wave's period, s, if the waves are a regular wave that is not calm.
+    pub fn regular_period(&self) -> Option<f64> {
+        match self.kind {
+            WaveKind::Regular { height, period, .. } if height > 0.0 => Some(period),
+            _ => None,
+        }
+    }
+
+    /// The period of the waves' most energetic part, s: the regular wave's, a
+    /// spectrum's peak period (a table's densest point), the largest component's; None
+    /// when calm.
+    pub fn peak_period(&self) -> Option<f64> {
+        if self.is_calm() {
+            return None;
+        }
+        Some(match &self.kind {
+            WaveKind::Regular { period, .. } => *period,
+            WaveKind::Irregular(sea) => match &sea.spectrum {
+                WaveSpectrum::Jonswap { peak_period, .. }
+                | WaveSpectrum::PiersonMoskowitz { peak_period, .. } => *peak_period,
+                WaveSpectrum::Table(points) => {
+                    1.0 / points
+                        .iter()
+                        .fold(
+                            (0.0, f64::NAN),
+                            |best, &(f, s)| if s > best.0 { (s, f) } else { best },
+                        )
+                        .1
+                }
+                WaveSpectrum::Components(list) => {
+                    list.iter()
+                        .fold((0.0, f64::NAN), |best, c| {
+                            if c.amplitude > best.0 {
+                                (c.amplitude, c.period)
+                            } else {
+                                best
+                            }
+                        })
+                        .1
+                }
+            },
+        })
+    }
+
+    /// The shortest period of the waves, s: the regular wave's, or the irregular sea's
+    /// highest component frequency's.
+    pub fn shortest_period(&self) -> f64 {
+        match &self.kind {
+            WaveKind::Regular { period, .. } => *period,
+            WaveKind::Irregular(sea) => match &sea.spectrum {
+                WaveSpectrum::Components(list) => {
+                    list.iter().map(|c| c.period).fold(f64::INFINITY, f64::min)
+                }
+                _ => 1.0 / sea.frequency_range.1,
+            },
+        }
+    }
+}
+
+impl IrregularSea {
+    /// Whether the sea has no energy.
+    pub fn is_calm(&self) -> bool {
+        match &self.spectrum {
+            WaveSpectrum::Jonswap {
+                significant_height, ..
+            }
+            | WaveSpectrum::PiersonMoskowitz {
+                significant_height, ..
+            } => *significant_height <= 0.0,
+            WaveSpectrum::Table(points) => points.iter().all(|&(_, s)| s <= 0.0),
+            WaveSpectrum::Components(list) => list.iter().all(|c| c.amplitude <= 0.0),
+        }
+    }
 }
 
 /// A steady horizontal current, piecewise linear in elevation.
@@ -633,6 +794,34 @@ pub const RANGES: &[Range] = &[
     open("sea.depth", 12_000.0, "the deepest sea is 11 km"),
     closed("waves.height", 0.0, 50.0, "50 m, above any wave recorded"),
     open("waves.period", 50.0, "50 s, longer than any swell"),
+    open(
+        "waves.significant_height",
+        30.0,
+        "30 m, above any sea state recorded",
+    ),
+    open("waves.peak_period", 50.0, "50 s, longer than any swell"),
+    open(
+        "waves.gamma",
+        32.0,
+        "JONSWAP's normalisation 1 − 0.287 ln γ is positive only below 32",
+    ),
+    closed(
+        "waves.components",
+        1.0,
+        100_000.0,
+        "100,000 components, far beyond what any spectrum needs",
+    ),
+    open(
+        "waves.frequency",
+        10.0,
+        "10 Hz, beyond gravity waves (0.1 s, 1.6 cm long)",
+    ),
+    closed(
+        "waves.amplitude",
+        0.0,
+        25.0,
+        "25 m, half the highest wave recorded",
+    ),
     closed(
         "current.speed",
         -10.0,
@@ -1039,10 +1228,7 @@ impl Case {
         }
 
         if let Some(w) = &self.waves {
-            c.within("waves.height", w.height, "m");
-            c.within("waves.period", w.period, "s");
-            c.finite("waves.phase", w.phase, |_| true, "a finite angle (rad)");
-            c.non_negative("waves.ramp", w.ramp, "s");
+            check_waves(&mut c, w);
         }
         if let Some(cur) = &self.current {
             if cur.profile.is_empty() {
@@ -1163,5 +1349,115 @@ impl Case {
         } else {
             Err(c.problems)
         }
+    }
+}
+
+/// The checks of `[waves]`: each kind's keys within their ranges, a table's
+/// frequencies increasing.
+fn check_waves(c: &mut Checker, w: &Waves) {
+    c.non_negative("waves.ramp", w.ramp, "s");
+    if let Some(x) = w.elevation_x {
+        c.within_as("waves.elevation_x", "ends.coordinate", x, "m");
+    }
+    let sea = match &w.kind {
+        WaveKind::Regular {
+            height,
+            period,
+            phase,
+        } => {
+            c.within("waves.height", *height, "m");
+            c.within("waves.period", *period, "s");
+            c.finite("waves.phase", *phase, |_| true, "a finite angle (rad)");
+            return;
+        }
+        WaveKind::Irregular(sea) => sea,
+    };
+    match &sea.spectrum {
+        WaveSpectrum::Jonswap {
+            significant_height,
+            peak_period,
+            gamma,
+        } => {
+            c.within("waves.significant_height", *significant_height, "m");
+            c.within("waves.peak_period", *peak_period, "s");
+            c.within("waves.gamma", *gamma, "-");
+        }
+        WaveSpectrum::PiersonMoskowitz {
+            significant_height,
+            peak_period,
+        } => {
+            c.within("waves.significant_height", *significant_height, "m");
+            c.within("waves.peak_period", *peak_period, "s");
+        }
+        WaveSpectrum::Table(points) => {
+            if points.len() < 2 {
+                c.fail(
+                    "waves.spectrum_table",
+                    format!("{} points", points.len()),
+                    "at least 2 [f, S] pairs (Hz, m²/Hz)",
+                );
+            }
+            for (i, &(f, s)) in points.iter().enumerate() {
+                let key = format!("waves.spectrum_table[{i}]");
+                let increasing = i == 0 || f > points[i - 1].0;
+                let range = range_of("waves.frequency").expect("a range");
+                if !(f.is_finite() && s.is_finite() && f >= 0.0 && f <= range.hi && s >= 0.0) {
+                    c.fail(
+                        &key,
+                        format!("[{f}, {s}]"),
+                        format!("[f, S] with f in [0, {}] Hz and S ≥ 0 (m²/Hz)", range.hi),
+                    );
+                } else if !increasing {
+                    c.fail(
+                        &key,
+                        format!("[{f}, {s}]"),
+                        format!(
+                            "a frequency above the previous point's {} Hz: the table's \
+                             frequencies increase, each once",
+                            points[i - 1].0
+                        ),
+                    );
+                }
+            }
+        }
+        WaveSpectrum::Components(list) => {
+            if list.is_empty() {
+                c.fail(
+                    "waves.component_table",
+                    "[]",
+                    "at least one [amplitude, period, phase] triple (m, s, rad)",
+                );
+            }
+            for (i, k) in list.iter().enumerate() {
+                let key = format!("waves.component_table[{i}]");
+                c.within_as(
+                    &format!("{key}.amplitude"),
+                    "waves.amplitude",
+                    k.amplitude,
+                    "m",
+                );
+                c.within_as(&format!("{key}.period"), "waves.period", k.period, "s");
+                c.finite(
+                    &format!("{key}.phase"),
+                    k.phase,
+                    |_| true,
+                    "a finite angle (rad)",
+                );
+            }
+            return;
+        }
+    }
+    c.within("waves.components", sea.components as f64, "-");
+    let (lo, hi) = sea.frequency_range;
+    let range = range_of("waves.frequency").expect("a range");
+    if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && lo < hi && hi <= range.hi) {
+        c.fail(
+            "waves.frequency_range",
+            format!("[{lo}, {hi}]"),
+            format!(
+                "[f_lo, f_hi] (Hz) with 0 < f_lo < f_hi ≤ {}: {}",
+                range.hi, range.why
+            ),
+        );
     }
 }

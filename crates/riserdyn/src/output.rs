@@ -31,6 +31,9 @@ pub struct Sample<'a> {
     pub bottom_reaction: Vec2,
     /// Force of the upper pin on the riser, N.
     pub top_reaction: Vec2,
+    /// Water surface elevation η at the output position (`waves.elevation_x`, default
+    /// the top pin's x), m (0 in calm water).
+    pub wave_elevation: f64,
 }
 
 impl Sample<'_> {

@@ -5,7 +5,9 @@
 //! [`crate::model::RANGES`].
 
 use crate::environment::waves::finite_depth_wavenumber;
-use crate::model::{Case, HarmonicMotion, Integrator, InvalidParameter};
+use crate::model::{
+    Case, HarmonicMotion, Integrator, InvalidParameter, IrregularSea, WaveKind, WaveSpectrum,
+};
 use crate::simulation::shortest_forcing_period;
 
 /// Miche's coefficient of the breaking limit of regular waves,
@@ -32,6 +34,43 @@ pub fn breaking_height(period: f64, depth: f64, gravity: f64) -> f64 {
     MICHE_COEFFICIENT * (2.0 * std::f64::consts::PI / k) * (k * depth).tanh()
 }
 
+/// The range of the JONSWAP peak enhancement factor γ that DNV-RP-C205 (3.5.5) gives
+/// for real seas; outside it a case runs only when forced.
+pub const USUAL_GAMMA: (f64, f64) = (1.0, 7.0);
+
+/// The height and period (m, s) of the case's regular wave, if it has one that is not
+/// calm.
+fn regular_wave(case: &Case) -> Option<(f64, f64)> {
+    match case.waves.as_ref()?.kind {
+        WaveKind::Regular { height, period, .. } if height > 0.0 => Some((height, period)),
+        _ => None,
+    }
+}
+
+/// Input that is possible but so unusual that it is more likely a mistake: refused
+/// unless the user forces the run (the command line's `--force`).
+pub fn unusual(case: &Case) -> Vec<InvalidParameter> {
+    let mut out = Vec::new();
+    if let Some(WaveKind::Irregular(IrregularSea {
+        spectrum: WaveSpectrum::Jonswap { gamma, .. },
+        ..
+    })) = case.waves.as_ref().map(|w| &w.kind)
+    {
+        let (lo, hi) = USUAL_GAMMA;
+        if !(lo..=hi).contains(gamma) {
+            out.push(InvalidParameter {
+                key: "waves.gamma".into(),
+                value: gamma.to_string(),
+                expected: format!(
+                    "a peak enhancement factor in [{lo}, {hi}], the range DNV-RP-C205 gives for \
+                     real seas (--force runs it anyway)"
+                ),
+            });
+        }
+    }
+    out
+}
+
 /// Cross-key contradictions, refused with the key they concern.
 pub fn refusals(case: &Case) -> Vec<InvalidParameter> {
     let mut out = Vec::new();
@@ -48,17 +87,17 @@ pub fn refusals(case: &Case) -> Vec<InvalidParameter> {
             });
         }
     }
-    if let Some(w) = case.waves.as_ref().filter(|w| w.height > 0.0) {
-        let hb = breaking_height(w.period, sea.depth, sea.gravity);
-        if w.height > REFUSED_STEEPNESS * hb {
+    if let Some((height, period)) = regular_wave(case) {
+        let hb = breaking_height(period, sea.depth, sea.gravity);
+        if height > REFUSED_STEEPNESS * hb {
             out.push(InvalidParameter {
                 key: "waves.height".into(),
-                value: w.height.to_string(),
+                value: height.to_string(),
                 expected: format!(
                     "at most {:.2} m, twice the breaking height {hb:.2} m of a {} s wave in \
                      {} m of water (Miche): no sea carries a steeper regular wave",
                     REFUSED_STEEPNESS * hb,
-                    w.period,
+                    period,
                     sea.depth
                 ),
             });
@@ -71,13 +110,13 @@ pub fn refusals(case: &Case) -> Vec<InvalidParameter> {
 pub fn warnings(case: &Case) -> Vec<String> {
     let mut out = Vec::new();
     let sea = &case.sea;
-    if let Some(w) = case.waves.as_ref().filter(|w| w.height > 0.0) {
-        let hb = breaking_height(w.period, sea.depth, sea.gravity);
-        if w.height > hb {
+    if let Some((height, period)) = regular_wave(case) {
+        let hb = breaking_height(period, sea.depth, sea.gravity);
+        if height > hb {
             out.push(format!(
-                "waves.height = {} m is above the breaking height {hb:.2} m of a {} s wave in \
-                 {} m of water (Miche): linear (Airy) kinematics overstate such a wave",
-                w.height, w.period, sea.depth
+                "waves.height = {height} m is above the breaking height {hb:.2} m of a {period} s \
+                 wave in {} m of water (Miche): linear (Airy) kinematics overstate such a wave",
+                sea.depth
             ));
         }
     }

@@ -196,6 +196,8 @@ struct RiserOde<'a> {
     time: f64,
     /// Per-element contents fields for output: p_i (Pa), ρ (kg/m³), U (m/s).
     contents_fields: [Vec<f64>; 3],
+    /// Where the wave elevation is written out, x (m).
+    elevation_x: f64,
 }
 
 impl RiserOde<'_> {
@@ -264,6 +266,7 @@ impl RiserOde<'_> {
             contents_velocity: &self.contents_fields[2],
             bottom_reaction,
             top_reaction,
+            wave_elevation: self.system.environment().elevation(self.elevation_x, t),
         }
     }
 }
@@ -506,8 +509,8 @@ pub fn shortest_forcing_period(case: &Case) -> Option<f64> {
     let waves = case
         .waves
         .as_ref()
-        .filter(|w| w.height > 0.0)
-        .map(|w| w.period);
+        .filter(|w| !w.is_calm())
+        .map(|w| w.shortest_period());
     let motions = [&case.ends.bottom_motion, &case.ends.top_motion]
         .into_iter()
         .flatten()
@@ -749,6 +752,16 @@ impl Simulation {
         self.case.riser.node_arc_lengths()
     }
 
+    /// The horizontal position x (m) at which the wave elevation is written out:
+    /// `waves.elevation_x`, or the top pin's x.
+    pub fn elevation_x(&self) -> f64 {
+        self.case
+            .waves
+            .as_ref()
+            .and_then(|w| w.elevation_x)
+            .unwrap_or(self.case.ends.top.x)
+    }
+
     /// The output times, s, one at a time.
     pub fn output_times(&self) -> OutputTimes {
         OutputTimes::new(
@@ -865,6 +878,7 @@ impl Simulation {
             pin_states: [PinState::default(); 2],
             time: 0.0,
             contents_fields: std::array::from_fn(|_| vec![0.0; n]),
+            elevation_x: self.elevation_x(),
         };
         let y0 = vec![0.0; ode.dim()];
         let time_step = self.fixed_time_step();

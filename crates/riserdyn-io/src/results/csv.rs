@@ -1,7 +1,7 @@
 //! `timeseries.csv`: the end tensions and pin reactions, one row per output time.
 //!
 //! A header row, then one row per sample in time order (the first is t = 0), with
-//! the columns of [`COLUMNS`], SI units (s, N). Numbers are written in Rust's
+//! the columns of [`COLUMNS`], SI units (s, N, m). Numbers are written in Rust's
 //! shortest round-trip form (see [`format_f64`]), so every value reads back
 //! bit-for-bit with any correctly rounding decimal parser (Python's `float`,
 //! `numpy.loadtxt`, Rust's `str::parse`).
@@ -16,8 +16,9 @@ use super::atomic::{with_path, AtomicFile};
 /// File name of the time series in a results directory.
 pub const FILE_NAME: &str = "timeseries.csv";
 
-/// The header row, in column order: time (s), then forces (N).
-pub const COLUMNS: [&str; 9] = [
+/// The header row, in column order: time (s), forces (N), then the wave elevation
+/// (m) at `waves.elevation_x`.
+pub const COLUMNS: [&str; 10] = [
     "time",
     "top_tension_effective",
     "bottom_tension_effective",
@@ -27,11 +28,12 @@ pub const COLUMNS: [&str; 9] = [
     "top_reaction_y",
     "bottom_reaction_x",
     "bottom_reaction_y",
+    "wave_elevation",
 ];
 
 /// The unit of each column of [`COLUMNS`], SI (summary.json lists both as
 /// `timeseries_columns`).
-pub const UNITS: [&str; 9] = ["s", "N", "N", "N", "N", "N", "N", "N", "N"];
+pub const UNITS: [&str; 10] = ["s", "N", "N", "N", "N", "N", "N", "N", "N", "m"];
 
 /// Appends `x` in the shortest form that parses back to the same `f64`: plain decimal
 /// (`{}`) for 0 and 1e-5 <= |x| < 1e16, exponent form (`{:e}`, e.g. `1.5e-7`)
@@ -100,6 +102,7 @@ impl TimeSeriesCsv {
             s.top_reaction.y,
             s.bottom_reaction.x,
             s.bottom_reaction.y,
+            s.wave_elevation,
         ];
         self.line.clear();
         for (i, v) in values.into_iter().enumerate() {

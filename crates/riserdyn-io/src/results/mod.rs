@@ -80,8 +80,8 @@ impl ResultsLayout {
         } else {
             0
         };
-        // CSV: nine numbers of at most 24 characters and their separators a row.
-        let csv = (9 * 25_u64).saturating_mul(records).saturating_add(256);
+        // CSV: ten numbers of at most 24 characters and their separators a row.
+        let csv = (10 * 25_u64).saturating_mul(records).saturating_add(256);
         fields.saturating_add(csv).saturating_add(16384)
     }
 }

@@ -27,6 +27,7 @@ struct Owned {
     contents_velocity: Vec<f64>,
     bottom_reaction: Vec2,
     top_reaction: Vec2,
+    wave_elevation: f64,
 }
 
 impl Owned {
@@ -61,6 +62,7 @@ impl Owned {
             contents_velocity: n(ELEMENTS, -std::f64::consts::PI),
             bottom_reaction: Vec2::new(1e-300 * kf, 5.0e5 + kf / 3.0),
             top_reaction: Vec2::new(-1.5e-9 * kf, -2.0e6 / 3.0),
+            wave_elevation: -2.5 + kf * 1e-7,
         }
     }
 
@@ -77,10 +79,11 @@ impl Owned {
             contents_velocity: &self.contents_velocity,
             bottom_reaction: self.bottom_reaction,
             top_reaction: self.top_reaction,
+            wave_elevation: self.wave_elevation,
         }
     }
 
-    fn csv_row(&self) -> [f64; 9] {
+    fn csv_row(&self) -> [f64; 10] {
         [
             self.time,
             self.tension_effective[ELEMENTS - 1],
@@ -91,6 +94,7 @@ impl Owned {
             self.top_reaction.y,
             self.bottom_reaction.x,
             self.bottom_reaction.y,
+            self.wave_elevation,
         ]
     }
 }
@@ -274,7 +278,7 @@ fn results_round_trip_csv_netcdf_summary() {
     assert_eq!(
         lines.next().unwrap(),
         "time,top_tension_effective,bottom_tension_effective,top_tension_wall,\
-         bottom_tension_wall,top_reaction_x,top_reaction_y,bottom_reaction_x,bottom_reaction_y"
+         bottom_tension_wall,top_reaction_x,top_reaction_y,bottom_reaction_x,bottom_reaction_y,wave_elevation"
     );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())

@@ -1,28 +1,68 @@
 //! The sea around the riser: waves and current, combined into water kinematics.
 
 pub mod current;
+pub mod irregular;
+pub mod spectrum;
 pub mod waves;
 
-use crate::model::Case;
+use crate::model::{Case, WaveComponent, WaveKind};
 use crate::vec2::Vec2;
 use current::current_velocity;
+use irregular::{IrregularWave, WaveCache};
 use waves::AiryWave;
+
+/// The waves of a case.
+#[derive(Clone, Debug)]
+pub enum Wave {
+    /// One regular wave.
+    Regular(AiryWave),
+    /// An irregular sea.
+    Irregular(IrregularWave),
+}
+
+impl Wave {
+    /// Water surface elevation η (m) at horizontal position `x` (m) and time `t` (s).
+    pub fn elevation(&self, x: f64, t: f64) -> f64 {
+        match self {
+            Wave::Regular(w) => w.elevation(x, t),
+            Wave::Irregular(w) => w.elevation(x, t),
+        }
+    }
+}
 
 /// Water particle kinematics from the case's waves and current.
 #[derive(Clone, Debug)]
 pub struct Environment {
-    wave: Option<AiryWave>,
+    wave: Option<Wave>,
     current: Option<crate::model::Current>,
 }
 
 impl Environment {
-    /// Builds the environment of `case` (still water when it has no waves or height 0).
+    /// Builds the environment of `case` (still water when it has no waves or they are
+    /// calm).
     pub fn new(case: &Case) -> Self {
+        let (g, d) = (case.sea.gravity, case.sea.depth);
         let wave = case
             .waves
             .as_ref()
-            .filter(|w| w.height > 0.0)
-            .map(|w| AiryWave::new(w, case.sea.gravity, case.sea.depth));
+            .filter(|w| !w.is_calm())
+            .map(|w| match &w.kind {
+                WaveKind::Regular {
+                    height,
+                    period,
+                    phase,
+                } => {
+                    let c = WaveComponent {
+                        amplitude: 0.5 * height,
+                        period: *period,
+                        phase: *phase,
+                    };
+                    Wave::Regular(AiryWave::new(&c, w.theory, w.ramp, g, d))
+                }
+                WaveKind::Irregular(sea) => {
+                    Wave::Irregular(IrregularWave::new(sea, w.theory, w.ramp, g, d))
+                }
+            });
         Self {
             wave,
             current: case.current.clone(),
@@ -34,8 +74,20 @@ impl Environment {
         self.wave.is_none() && self.current.is_none()
     }
 
+    /// The waves (None: calm).
+    pub fn wave(&self) -> Option<&Wave> {
+        self.wave.as_ref()
+    }
+
+    /// Water surface elevation η (m) at horizontal position `x` (m) and time `t` (s);
+    /// 0 in calm water.
+    pub fn elevation(&self, x: f64, t: f64) -> f64 {
+        self.wave.as_ref().map_or(0.0, |w| w.elevation(x, t))
+    }
+
     /// Water velocity (m/s) and acceleration (m/s²) at `p` (m) and time `t` (s):
-    /// the wave's plus the current's (steady, so it adds no acceleration).
+    /// the wave's plus the current's (steady, so it adds no acceleration). An irregular
+    /// sea's is its direct sum over the components.
     pub fn kinematics(&self, p: Vec2, t: f64) -> (Vec2, Vec2) {
         self.at_time(t).kinematics(p)
     }
@@ -43,16 +95,56 @@ impl Environment {
     /// The environment frozen at time `t` (s), for evaluation at many points.
     pub fn at_time(&self, t: f64) -> EnvironmentAtTime<'_> {
         EnvironmentAtTime {
-            wave: self.wave.as_ref().map(|w| w.at_time(t)),
+            wave: self.wave.as_ref().map(|w| match w {
+                Wave::Regular(w) => WaveNow::Regular(w.at_time(t)),
+                Wave::Irregular(w) => WaveNow::Irregular(w, t),
+            }),
             current: self.current.as_ref(),
         }
     }
+
+    /// The kinematics (velocity m/s, acceleration m/s²) at time `t` (s) of the nodes at
+    /// `pos` (m) whose indices `nodes` gives, into `out[i]`: exact for a regular wave,
+    /// by the fast evaluation of [`irregular`] (state kept in `cache`) for an irregular
+    /// sea.
+    pub fn node_kinematics(
+        &self,
+        t: f64,
+        pos: &[Vec2],
+        nodes: impl Iterator<Item = usize> + Clone,
+        cache: &mut WaveCache,
+        out: &mut [(Vec2, Vec2)],
+    ) {
+        match &self.wave {
+            Some(Wave::Irregular(w)) => {
+                w.node_kinematics(t, pos, nodes.clone(), cache, out);
+                if let Some(c) = &self.current {
+                    for i in nodes {
+                        out[i].0.x += current_velocity(c, pos[i].y);
+                    }
+                }
+            }
+            _ => {
+                let water = self.at_time(t);
+                for i in nodes {
+                    out[i] = water.kinematics(pos[i]);
+                }
+            }
+        }
+    }
+}
+
+/// A wave at one instant.
+#[derive(Clone, Copy, Debug)]
+enum WaveNow<'a> {
+    Regular(waves::WaveAtTime<'a>),
+    Irregular(&'a IrregularWave, f64),
 }
 
 /// The water kinematics at one instant.
 #[derive(Clone, Copy, Debug)]
 pub struct EnvironmentAtTime<'a> {
-    wave: Option<waves::WaveAtTime<'a>>,
+    wave: Option<WaveNow<'a>>,
     current: Option<&'a crate::model::Current>,
 }
 
@@ -61,7 +153,8 @@ impl EnvironmentAtTime<'_> {
     #[inline]
     pub fn kinematics(&self, p: Vec2) -> (Vec2, Vec2) {
         let (mut u, a) = match &self.wave {
-            Some(w) => w.kinematics(p),
+            Some(WaveNow::Regular(w)) => w.kinematics(p),
+            Some(WaveNow::Irregular(w, t)) => w.kinematics(p, *t),
             None => (Vec2::ZERO, Vec2::ZERO),
         };
         if let Some(c) = self.current {

@@ -13,7 +13,7 @@
 //! The accelerations are the local time derivatives (linear theory). The hyperbolic
 //! ratios are evaluated in exponential form, so any kd is safe.
 
-use crate::model::{WaveTheory, Waves};
+use crate::model::{WaveComponent, WaveTheory};
 use crate::vec2::Vec2;
 
 /// A regular wave ready for evaluation.
@@ -56,6 +56,44 @@ pub fn finite_depth_wavenumber(omega: f64, gravity: f64, depth: f64) -> f64 {
     k
 }
 
+/// The wave number (rad/m) of circular frequency `omega` (rad/s) by `theory`, and the
+/// depth (m) its kinematics use (None: deep water).
+pub(crate) fn wavenumber(
+    omega: f64,
+    theory: WaveTheory,
+    gravity: f64,
+    depth: f64,
+) -> (f64, Option<f64>) {
+    match theory {
+        WaveTheory::Deep => (omega * omega / gravity, None),
+        WaveTheory::Finite => (finite_depth_wavenumber(omega, gravity, depth), Some(depth)),
+    }
+}
+
+/// 1 / (1 − e^{−2 k d}) of wave number `k` (rad/m) in depth `depth` (m; 1 in deep
+/// water): the finite-depth kinematics' sinh k d in exponential form.
+pub(crate) fn inv_depth_factor(k: f64, depth: Option<f64>) -> f64 {
+    depth.map_or(1.0, |d| 1.0 / (1.0 - (-2.0 * k * d).exp()))
+}
+
+/// The horizontal and vertical depth-decay factors at elevation `y` (m):
+/// cosh k(y+d)/sinh kd and sinh k(y+d)/sinh kd (finite depth `depth`, with
+/// `inv_depth = ` [`inv_depth_factor`]), or both e^{k y} (deep water).
+#[inline]
+pub(crate) fn depth_factors(k: f64, y: f64, depth: Option<f64>, inv_depth: f64) -> (f64, f64) {
+    match depth {
+        None => {
+            let e = (k * y).exp();
+            (e, e)
+        }
+        Some(d) => {
+            let e_up = (k * y).exp();
+            let e_dn = (-k * (y + 2.0 * d)).exp();
+            ((e_up + e_dn) * inv_depth, (e_up - e_dn) * inv_depth)
+        }
+    }
+}
+
 /// Smooth build-up factor r(t) = (1 − cos(π t / T_r)) / 2 for t < T_r, 1 after, and
 /// its time derivative (1/s). Used for waves and for prescribed end motions.
 pub fn ramp_factor(t: f64, ramp: f64) -> (f64, f64, f64) {
@@ -74,24 +112,33 @@ pub fn ramp_factor(t: f64, ramp: f64) -> (f64, f64, f64) {
 }
 
 impl AiryWave {
-    /// Builds the wave of `waves` in water of density-independent gravity `gravity`
-    /// (m/s²) and depth `depth` (m, used by [`WaveTheory::Finite`]).
-    pub fn new(waves: &Waves, gravity: f64, depth: f64) -> Self {
-        let omega = 2.0 * std::f64::consts::PI / waves.period;
-        let (wavenumber, depth) = match waves.theory {
-            WaveTheory::Deep => (omega * omega / gravity, None),
-            WaveTheory::Finite => (finite_depth_wavenumber(omega, gravity, depth), Some(depth)),
-        };
-        let inv_depth_factor = depth.map_or(1.0, |d| 1.0 / (1.0 - (-2.0 * wavenumber * d).exp()));
+    /// Builds the wave of `component` (η = a cos(k x − ω t + φ)) by `theory`, built up
+    /// over `ramp` s, in water of gravity `gravity` (m/s²) and depth `depth` (m, used by
+    /// [`WaveTheory::Finite`]).
+    pub fn new(
+        component: &WaveComponent,
+        theory: WaveTheory,
+        ramp: f64,
+        gravity: f64,
+        depth: f64,
+    ) -> Self {
+        let omega = std::f64::consts::TAU / component.period;
+        let (wavenumber, depth) = wavenumber(omega, theory, gravity, depth);
         Self {
-            amplitude: 0.5 * waves.height,
+            amplitude: component.amplitude,
             omega,
             wavenumber,
-            phase: waves.phase,
+            phase: component.phase,
             depth,
-            inv_depth_factor,
-            ramp: waves.ramp,
+            inv_depth_factor: inv_depth_factor(wavenumber, depth),
+            ramp,
         }
+    }
+
+    /// Water surface elevation η (m) at horizontal position `x` (m) and time `t` (s).
+    pub fn elevation(&self, x: f64, t: f64) -> f64 {
+        let (ramp, _, _) = ramp_factor(t, self.ramp);
+        ramp * self.amplitude * (self.wavenumber * x - self.omega * t + self.phase).cos()
     }
 
     /// Wave number k, rad/m.
@@ -140,20 +187,7 @@ impl WaveAtTime<'_> {
     pub fn kinematics(&self, p: Vec2) -> (Vec2, Vec2) {
         let w = self.wave;
         let k = w.wavenumber;
-        // Horizontal and vertical depth-decay factors.
-        let (fx, fy) = match w.depth {
-            None => {
-                let e = (k * p.y).exp();
-                (e, e)
-            }
-            Some(d) => {
-                // cosh k(y+d)/sinh kd and sinh k(y+d)/sinh kd in exponential form.
-                let e_up = (k * p.y).exp();
-                let e_dn = (-k * (p.y + 2.0 * d)).exp();
-                let inv = w.inv_depth_factor;
-                ((e_up + e_dn) * inv, (e_up - e_dn) * inv)
-            }
-        };
+        let (fx, fy) = depth_factors(k, p.y, w.depth, w.inv_depth_factor);
         // The table-driven sin_cos: libm's took a third of the run time here.
         let (sin_kx, cos_kx) = crate::trig::sin_cos(k * p.x);
         let c = cos_kx * self.cos_b + sin_kx * self.sin_b;
@@ -171,14 +205,12 @@ mod tests {
     use super::*;
 
     fn wave(theory: WaveTheory) -> AiryWave {
-        let w = Waves {
-            height: 6.0,
+        let c = WaveComponent {
+            amplitude: 3.0,
             period: 10.0,
             phase: 0.3,
-            theory,
-            ramp: 0.0,
         };
-        AiryWave::new(&w, 9.81, 555.0)
+        AiryWave::new(&c, theory, 0.0, 9.81, 555.0)
     }
 
     #[test]
@@ -235,14 +267,12 @@ mod tests {
         // tanh(kd) = kd (1 − (kd)²/3 + …): at kd ≈ 0.045 the relative gap is ≈ 3.4e-4.
         assert!((ks / (omega / (g * 0.05).sqrt()) - 1.0).abs() < 1e-3);
         // Vertical velocity vanishes at the bed in finite depth.
-        let w = Waves {
-            height: 2.0,
+        let c = WaveComponent {
+            amplitude: 1.0,
             period: 10.0,
             phase: 0.0,
-            theory: WaveTheory::Finite,
-            ramp: 0.0,
         };
-        let w = AiryWave::new(&w, g, 20.0);
+        let w = AiryWave::new(&c, WaveTheory::Finite, 0.0, g, 20.0);
         let (u, _) = w.kinematics(Vec2::new(3.0, -20.0), 0.7);
         assert!(u.y.abs() < 1e-12);
     }

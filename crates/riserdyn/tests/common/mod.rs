@@ -33,11 +33,14 @@ pub fn paper_case() -> Case {
             depth: 555.0,
         },
         waves: Some(Waves {
-            height: 6.0,
-            period: 10.0,
-            phase: 0.0,
+            kind: WaveKind::Regular {
+                height: 6.0,
+                period: 10.0,
+                phase: 0.0,
+            },
             theory: WaveTheory::Deep,
             ramp: 0.0,
+            elevation_x: None,
         }),
         current: None,
         seabed: None,
