@@ -6,7 +6,7 @@
 //!    `KEY=VALUE` overrides are applied to it, and serde deserialises it into raw structs
 //!    that mirror the file one to one (`deny_unknown_fields` everywhere, every key
 //!    optional so that every missing key can be reported together).
-//! 2. **Validated.** `TryFrom<RawCase> for Case` fills in the defaults, checks the
+//! 2. **Validated.** `RawCase::convert` fills in the defaults, checks the
 //!    required keys, the integrator's keys and the contents model's keys, and runs
 //!    [`Case::validate`]. Every problem found comes back at once, each with its dotted
 //!    key, the value as written, what is expected (with the unit) and where it was
@@ -26,9 +26,10 @@ use std::sync::Arc;
 
 use miette::{LabeledSpan, NamedSource, SourceSpan};
 use riserdyn::model::{
-    AxialDamping, Case, Contents, Current, Discretisation, Ends, Flow, HarmonicMotion, Integrator,
-    IrregularSea, Mesh, Riser, Sea, Seabed, Section, Simulation, SlugModel, SlugPhase, Start,
-    WaveComponent, WaveKind, WaveSpectrum, WaveTheory, Waves,
+    AxialDamping, CarriedPins, Case, Contents, Current, Discretisation, Ends, Flow, HarmonicMotion,
+    Integrator, IrregularSea, Mesh, MotionSample, Rao, Riser, Sea, Seabed, Section, Simulation,
+    SlugModel, SlugPhase, Start, Vessel, VesselMotion, WaveComponent, WaveKind, WaveSpectrum,
+    WaveTheory, Waves,
 };
 use riserdyn::Vec2;
 use serde::{Deserialize, Serialize};
@@ -192,7 +193,12 @@ pub fn load_case_str(
     let mut raw: RawCase = serde_path_to_error::deserialize(toml::de::Deserializer::from(document))
         .map_err(|e| invalid(vec![locator.schema_problem(e)]))?;
     raw.name.get_or_insert_with(|| default_name(origin));
-    match Case::try_from(raw) {
+    // Files a case names (a vessel's motion history) are relative to its own directory.
+    let base = Path::new(origin)
+        .parent()
+        .filter(|p| Path::new(origin).is_file() && !p.as_os_str().is_empty())
+        .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+    match raw.convert(&base) {
         Ok(case) => {
             let resolved = serde_json::to_value(RawCase::resolved(&case))
                 .expect("a resolved case serialises to JSON");
@@ -496,6 +502,28 @@ const KEYS: &[(&str, &str)] = &[
     ("ends.top_motion.period", "a number > 0 (s)"),
     ("ends.top_motion.phase", "a finite number (rad)"),
     ("ends.top_motion.ramp", "a number ≥ 0 (s)"),
+    ("ends.vessel", "a table [ends.vessel]"),
+    (
+        "ends.vessel.reference",
+        "a point [x, y] (m), the vessel's motion reference point at rest",
+    ),
+    (
+        "ends.vessel.offset",
+        "a number, the vessel's mean surge offset (m)",
+    ),
+    (
+        "ends.vessel.carries",
+        "one of \"top\", \"bottom\", \"both\"",
+    ),
+    (
+        "ends.vessel.raos",
+        "an array of rows [period (s), surge (m/m), surge lag (deg), heave (m/m), heave lag \
+         (deg), pitch (deg/m), pitch lag (deg)]",
+    ),
+    (
+        "ends.vessel.motion_file",
+        "a CSV file name (relative to the case file) with columns time, x, y[, pitch]",
+    ),
     ("sea", "a table [sea]"),
     ("sea.density", "a number > 0 (kg/m^3)"),
     ("sea.gravity", "a number > 0 (m/s^2)"),
@@ -1109,6 +1137,133 @@ struct RawEnds {
     bottom_motion: Option<RawMotion>,
     #[serde(skip_serializing_if = "Option::is_none")]
     top_motion: Option<RawMotion>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    vessel: Option<RawVessel>,
+}
+
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawVessel {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    reference: Option<Pair>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    offset: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    carries: Option<RawCarried>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    raos: Option<Vec<Numbers<7>>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    motion_file: Option<String>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+enum RawCarried {
+    Top,
+    Bottom,
+    Both,
+}
+
+impl RawVessel {
+    /// Every key of `v`, defaults filled in (a history by its file name).
+    fn resolved(v: &Vessel) -> Self {
+        let (raos, motion_file) = match &v.motion {
+            VesselMotion::Raos(rows) => (
+                Some(
+                    rows.iter()
+                        .map(|r| {
+                            Numbers([
+                                r.period, r.surge.0, r.surge.1, r.heave.0, r.heave.1, r.pitch.0,
+                                r.pitch.1,
+                            ])
+                        })
+                        .collect(),
+                ),
+                None,
+            ),
+            VesselMotion::History { source, .. } => (None, Some(source.clone())),
+        };
+        Self {
+            reference: Some(pair(v.reference)),
+            offset: Some(v.offset),
+            carries: Some(match v.carries {
+                CarriedPins::Top => RawCarried::Top,
+                CarriedPins::Bottom => RawCarried::Bottom,
+                CarriedPins::Both => RawCarried::Both,
+            }),
+            raos,
+            motion_file,
+        }
+    }
+}
+
+/// Reads a vessel motion history: a CSV file with a header row naming `time`, `x`, `y`
+/// and optionally `pitch` (s, m, m, deg), one sample per row; `#` lines are comments.
+/// Errors name the file and the row.
+fn read_motion_file(path: &Path) -> Result<Vec<MotionSample>, String> {
+    let shown = path.display();
+    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {shown}: {e}"))?;
+    let mut rows = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+    let Some((_, header)) = rows.next() else {
+        return Err(format!(
+            "{shown}: empty; expected a header row time,x,y[,pitch]"
+        ));
+    };
+    let names: Vec<String> = header.split(',').map(|h| h.trim().to_lowercase()).collect();
+    let column = |name: &str| names.iter().position(|n| n == name);
+    let (Some(t), Some(x), Some(y)) = (column("time"), column("x"), column("y")) else {
+        return Err(format!(
+            "{shown}, row 1: header `{header}`: expected columns time, x, y and optionally pitch"
+        ));
+    };
+    let pitch = column("pitch");
+    let mut samples: Vec<MotionSample> = Vec::new();
+    for (index, line) in rows {
+        let row = index + 1;
+        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+        if cells.len() != names.len() {
+            return Err(format!(
+                "{shown}, row {row}: {} values, expected {} ({header})",
+                cells.len(),
+                names.len()
+            ));
+        }
+        let value = |i: usize, name: &str, unit: &str| -> Result<f64, String> {
+            let v: f64 = cells[i].parse().map_err(|_| {
+                format!(
+                    "{shown}, row {row}: {name} = `{}`: expected a number ({unit})",
+                    cells[i]
+                )
+            })?;
+            if v.is_finite() {
+                Ok(v)
+            } else {
+                Err(format!(
+                    "{shown}, row {row}: {name} = {v}: expected a finite number ({unit})"
+                ))
+            }
+        };
+        let sample = MotionSample {
+            time: value(t, "time", "s")?,
+            surge: value(x, "x", "m")?,
+            heave: value(y, "y", "m")?,
+            pitch: pitch.map_or(Ok(0.0), |p| value(p, "pitch", "deg"))?,
+        };
+        if let Some(last) = samples.last() {
+            if sample.time <= last.time {
+                return Err(format!(
+                    "{shown}, row {row}: time = {}: expected a time after the previous row's {} s \
+                     (times increase, each once)",
+                    sample.time, last.time
+                ));
+            }
+        }
+        samples.push(sample);
+    }
+    Ok(samples)
 }
 
 #[derive(Debug, Default, Deserialize, Serialize)]
@@ -1849,6 +2004,7 @@ impl RawCase {
                 top: Some(pair(case.ends.top)),
                 bottom_motion: case.ends.bottom_motion.as_ref().map(RawMotion::resolved),
                 top_motion: case.ends.top_motion.as_ref().map(RawMotion::resolved),
+                vessel: case.ends.vessel.as_ref().map(RawVessel::resolved),
             },
             sea: RawSea {
                 density: Some(case.sea.density),
@@ -1881,6 +2037,8 @@ impl RawCase {
 struct Conversion {
     problems: Vec<Problem>,
     missing: Vec<String>,
+    /// The directory files named in the case are relative to.
+    base: PathBuf,
 }
 
 impl Conversion {
@@ -1943,6 +2101,67 @@ impl Conversion {
                 ),
                 location: Location::Unknown,
             });
+        }
+    }
+
+    /// The vessel, its motion from RAO rows or from a motion file (read here, relative
+    /// to the case file's directory); one of the two.
+    fn vessel(&mut self, v: RawVessel) -> Vessel {
+        let motion = match (v.raos, v.motion_file) {
+            (Some(rows), None) => VesselMotion::Raos(
+                rows.into_iter()
+                    .map(|Numbers([period, s, sl, h, hl, p, pl])| Rao {
+                        period,
+                        surge: (s, sl),
+                        heave: (h, hl),
+                        pitch: (p, pl),
+                    })
+                    .collect(),
+            ),
+            (None, Some(file)) => {
+                let path = self.base.join(&file);
+                let samples = read_motion_file(&path).unwrap_or_else(|message| {
+                    self.problems.push(Problem {
+                        key: "ends.vessel.motion_file".to_string(),
+                        value: Some(format!("\"{file}\"")),
+                        message,
+                        location: Location::Unknown,
+                    });
+                    self.missing.push("ends.vessel.motion_file".to_string());
+                    Vec::new()
+                });
+                VesselMotion::History {
+                    source: file,
+                    samples,
+                }
+            }
+            (raos, file) => {
+                self.problems.push(Problem {
+                    key: "ends.vessel".to_string(),
+                    value: None,
+                    message: format!(
+                        "{}; expected one of ends.vessel.raos (RAO rows) or \
+                         ends.vessel.motion_file (a motion history)",
+                        if raos.is_some() && file.is_some() {
+                            "both given"
+                        } else {
+                            "neither given"
+                        }
+                    ),
+                    location: Location::Unknown,
+                });
+                VesselMotion::Raos(Vec::new())
+            }
+        };
+        Vessel {
+            reference: self.point("ends.vessel.reference", v.reference),
+            offset: v.offset.unwrap_or(0.0),
+            carries: match v.carries.unwrap_or(RawCarried::Top) {
+                RawCarried::Top => CarriedPins::Top,
+                RawCarried::Bottom => CarriedPins::Bottom,
+                RawCarried::Both => CarriedPins::Both,
+            },
+            motion,
         }
     }
 
@@ -2218,12 +2437,12 @@ fn json_keys(prefix: &str, value: &serde_json::Value, out: &mut Vec<String>) {
     }
 }
 
-impl TryFrom<RawCase> for Case {
-    type Error = Vec<Problem>;
-
-    /// Fills in the defaults and checks the case; returns every problem found, with
-    /// [`Location::Unknown`] (the loader locates them).
-    fn try_from(raw: RawCase) -> Result<Case, Vec<Problem>> {
+impl RawCase {
+    /// Fills in the defaults and checks the case, reading the files it names relative
+    /// to `base`; returns every problem found, with [`Location::Unknown`] (the loader
+    /// locates them).
+    fn convert(self, base: &Path) -> Result<Case, Vec<Problem>> {
+        let raw = self;
         let mut given = Vec::new();
         json_keys(
             "",
@@ -2233,6 +2452,7 @@ impl TryFrom<RawCase> for Case {
         let mut c = Conversion {
             problems: Vec::new(),
             missing: Vec::new(),
+            base: base.to_path_buf(),
         };
 
         let r = raw.riser;
@@ -2258,6 +2478,7 @@ impl TryFrom<RawCase> for Case {
             top: c.point("ends.top", e.top),
             bottom_motion: c.motion("ends.bottom_motion", e.bottom_motion),
             top_motion: c.motion("ends.top_motion", e.top_motion),
+            vessel: e.vessel.map(|v| c.vessel(v)),
         };
         let sea = Sea {
             density: raw.sea.density.unwrap_or(defaults::SEA_DENSITY),
@@ -2504,6 +2725,7 @@ output_interval = 0.1
                 top: Vec2::new(1200.0, -5.0),
                 bottom_motion: None,
                 top_motion: None,
+                vessel: None,
             },
             sea: Sea {
                 density: 1024.0,
@@ -2822,6 +3044,24 @@ output_interval = 0.1
             &["riser.damping=material", "riser.axial_damping=2e6"],
             &["riser.damping=rayleigh", "riser.rayleigh_stiffness=0.004"],
         ];
+        let dir = tempfile::tempdir().unwrap();
+        let motion = dir.path().join("motion.csv");
+        std::fs::write(&motion, "time,x,y,pitch\n0,0,0,0\n1000,1,1,0\n").unwrap();
+        let motion_file = format!("ends.vessel.motion_file=\"{}\"", motion.display());
+        let vessel_variants: [&[&str]; 2] = [
+            &[
+                "ends.vessel.reference=[1190, 0]",
+                "ends.vessel.raos=[[5, 0, 0, 0, 0, 0, 0], [50, 1, 0, 1, 0, 0, 0]]",
+            ],
+            &["ends.vessel.reference=[1190, 0]", motion_file.as_str()],
+        ];
+        // A vessel moves its pins itself: a text without the pins' harmonic motions.
+        let still_pins = format!("{MINIMAL}\n[waves]\nheight = 1\nperiod = 8\n");
+        for overrides in &vessel_variants {
+            let loaded = load(&still_pins, overrides).unwrap();
+            let resolved = serde_json::to_value(RawCase::resolved(&loaded.case)).unwrap();
+            json_keys("", &resolved, &mut keys);
+        }
         let wave_variants: [&[&str]; 3] = [
             &[
                 "waves.kind=jonswap",

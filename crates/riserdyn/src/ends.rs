@@ -1,10 +1,12 @@
-//! The pins' prescribed paths: fixed, or a harmonic motion about the mean position
+//! The pins' prescribed paths: fixed, a harmonic motion about the mean position
 //! with a smooth build-up, r(t) = r0 + ρ(t) A sin(Ω t + φ), Ω = 2π / period, ρ the
-//! ramp of [`crate::environment::waves::ramp_factor`].
+//! ramp of [`crate::environment::waves::ramp_factor`], or carried by a vessel
+//! ([`crate::vessel`]).
 
 use crate::environment::waves::ramp_factor;
 use crate::model::HarmonicMotion;
 use crate::vec2::Vec2;
+use crate::vessel::VesselPath;
 
 /// Position, velocity and acceleration of a pin at one instant (m, m/s, m/s²).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -24,11 +26,21 @@ pub struct PinPath {
     pub mean: Vec2,
     /// Harmonic motion about it (None: fixed).
     pub motion: Option<HarmonicMotion>,
+    /// The vessel carrying the pin at `mean` (None: not carried).
+    pub vessel: Option<std::sync::Arc<VesselPath>>,
 }
 
 impl PinPath {
     /// The pin's state at time `t` (s), derivatives exact (product rule on ramp × sine).
     pub fn at(&self, t: f64) -> PinState {
+        if let Some(v) = &self.vessel {
+            let [position, velocity, acceleration] = v.carry(self.mean, t);
+            return PinState {
+                position,
+                velocity,
+                acceleration,
+            };
+        }
         let Some(m) = &self.motion else {
             return PinState {
                 position: self.mean,
@@ -60,6 +72,7 @@ mod tests {
                 phase: 0.4,
                 ramp: 20.0,
             }),
+            vessel: None,
         };
         for t in [1e-3, 3.0, 19.9, 25.0] {
             let h = 1e-5;

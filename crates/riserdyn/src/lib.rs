@@ -29,6 +29,7 @@ pub mod statics;
 pub mod stiffness;
 mod trig;
 pub mod vec2;
+pub mod vessel;
 
 pub use simulation::{RunEstimate, RunFailure, RunReport, Simulation, SimulationError};
 pub use vec2::Vec2;

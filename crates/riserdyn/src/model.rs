@@ -237,8 +237,80 @@ pub struct Ends {
     pub top: Vec2,
     /// Optional prescribed motion of the lower pin.
     pub bottom_motion: Option<HarmonicMotion>,
-    /// Optional prescribed motion of the upper pin (a vessel's motion).
+    /// Optional prescribed motion of the upper pin.
     pub top_motion: Option<HarmonicMotion>,
+    /// Optional vessel carrying one or both pins.
+    pub vessel: Option<Vessel>,
+}
+
+/// A vessel whose rigid-body motion in the plane (surge, heave, pitch about its
+/// reference point) drives the pins it carries (docs/model.md, "Vessel").
+#[derive(Clone, Debug, PartialEq)]
+pub struct Vessel {
+    /// The vessel's motion reference point at rest (the RAOs' origin), m.
+    pub reference: Vec2,
+    /// Mean horizontal offset of the vessel from that rest position (a mean surge), m;
+    /// it moves the reference point and the pins it carries alike.
+    pub offset: f64,
+    /// Which pins it carries.
+    pub carries: CarriedPins,
+    /// What moves it.
+    pub motion: VesselMotion,
+}
+
+/// The pins a vessel carries.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CarriedPins {
+    /// The upper pin (the hang-off).
+    Top,
+    /// The lower pin.
+    Bottom,
+    /// Both.
+    Both,
+}
+
+/// What moves a vessel.
+#[derive(Clone, Debug, PartialEq)]
+pub enum VesselMotion {
+    /// Response amplitude operators to the waves, by increasing period.
+    Raos(Vec<Rao>),
+    /// A motion history, by increasing time.
+    History {
+        /// Where the samples came from (a file name), for messages and summaries.
+        source: String,
+        /// The samples.
+        samples: Vec<MotionSample>,
+    },
+}
+
+/// The vessel's response to a regular wave of one period, per metre of wave amplitude:
+/// each motion a |R| cos(ω t − k x_r − φ − ε), ε the phase lag behind the wave
+/// elevation at the reference point (OrcaFlex's convention).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rao {
+    /// Wave period, s (> 0).
+    pub period: f64,
+    /// Surge amplitude, m/m, and phase lag, deg.
+    pub surge: (f64, f64),
+    /// Heave amplitude, m/m, and phase lag, deg.
+    pub heave: (f64, f64),
+    /// Pitch amplitude, deg/m (positive counter-clockwise in the x-y plane, from +x
+    /// towards +y), and phase lag, deg.
+    pub pitch: (f64, f64),
+}
+
+/// One sample of a vessel motion history: the reference point's displacement from its
+/// mean position and the pitch.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MotionSample {
+    /// Time, s.
+    pub time: f64,
+    /// Surge (horizontal displacement), m.
+    pub surge: f64,
+    /// Heave (vertical displacement), m.
+    pub heave: f64,
+    /// Pitch, deg (counter-clockwise).
+    pub pitch: f64,
 }
 
 /// The sea water.
@@ -823,6 +895,24 @@ pub const RANGES: &[Range] = &[
         "25 m, half the highest wave recorded",
     ),
     closed(
+        "vessel.offset",
+        -5_000.0,
+        5_000.0,
+        "5 km, farther than any vessel drifts on its moorings",
+    ),
+    closed(
+        "vessel.rao",
+        0.0,
+        100.0,
+        "100 m/m or deg/m, far above any vessel's response",
+    ),
+    closed(
+        "vessel.pitch",
+        -60.0,
+        60.0,
+        "60 deg, a vessel capsized long before",
+    ),
+    closed(
         "current.speed",
         -10.0,
         10.0,
@@ -1212,6 +1302,22 @@ impl Case {
         if let Some(m) = &e.top_motion {
             c.motion("ends.top_motion", m);
         }
+        if let Some(v) = &e.vessel {
+            check_vessel(&mut c, v);
+            for (key, motion, top) in [
+                ("ends.bottom_motion", &e.bottom_motion, false),
+                ("ends.top_motion", &e.top_motion, true),
+            ] {
+                if motion.is_some() && crate::vessel::carries(v, top) {
+                    c.fail(
+                        key,
+                        "a table",
+                        "no harmonic motion of a pin the vessel carries (ends.vessel.carries): \
+                         the vessel moves it",
+                    );
+                }
+            }
+        }
 
         let s = &self.sea;
         c.within("sea.density", s.density, "kg/m^3");
@@ -1459,5 +1565,81 @@ fn check_waves(c: &mut Checker, w: &Waves) {
                 range.hi, range.why
             ),
         );
+    }
+}
+
+/// The checks of `[ends.vessel]`: its reference point, offset, RAO rows (periods
+/// increasing, each once; amplitudes and lags finite) or history samples (times
+/// increasing, motions finite and within range).
+fn check_vessel(c: &mut Checker, v: &Vessel) {
+    c.point_within("ends.vessel.reference", v.reference, "ends.coordinate");
+    c.within_as("ends.vessel.offset", "vessel.offset", v.offset, "m");
+    match &v.motion {
+        VesselMotion::Raos(rows) => {
+            if rows.is_empty() {
+                c.fail(
+                    "ends.vessel.raos",
+                    "[]",
+                    "at least one row [period, surge, surge lag, heave, heave lag, pitch, pitch lag]",
+                );
+            }
+            for (i, r) in rows.iter().enumerate() {
+                let key = format!("ends.vessel.raos[{i}]");
+                c.within_as(&format!("{key}.period"), "waves.period", r.period, "s");
+                if i > 0 && r.period.is_finite() && r.period <= rows[i - 1].period {
+                    c.fail(
+                        &format!("{key}.period"),
+                        format_number(r.period),
+                        format!(
+                            "a period above the previous row's {} s: the rows' periods increase, \
+                             each once",
+                            rows[i - 1].period
+                        ),
+                    );
+                }
+                for (name, (amp, lag)) in
+                    [("surge", r.surge), ("heave", r.heave), ("pitch", r.pitch)]
+                {
+                    c.within_as(&format!("{key}.{name}"), "vessel.rao", amp, "m/m or deg/m");
+                    c.finite(
+                        &format!("{key}.{name}_lag"),
+                        lag,
+                        |_| true,
+                        "a finite angle (deg)",
+                    );
+                }
+            }
+        }
+        VesselMotion::History { samples, .. } => {
+            if samples.len() < 2 {
+                c.fail(
+                    "ends.vessel.motion_file",
+                    format!("{} samples", samples.len()),
+                    "at least 2 samples (time, x, y, optional pitch)",
+                );
+            }
+            for (i, m) in samples.iter().enumerate() {
+                let key = format!("ends.vessel.motion_file[{i}]");
+                c.finite(
+                    &format!("{key}.time"),
+                    m.time,
+                    |_| true,
+                    "a finite time (s)",
+                );
+                if i > 0 && m.time.is_finite() && m.time <= samples[i - 1].time {
+                    c.fail(
+                        &format!("{key}.time"),
+                        format_number(m.time),
+                        format!(
+                            "a time after the previous sample's {} s",
+                            samples[i - 1].time
+                        ),
+                    );
+                }
+                c.within_as(&format!("{key}.x"), "motion.amplitude", m.surge, "m");
+                c.within_as(&format!("{key}.y"), "motion.amplitude", m.heave, "m");
+                c.within_as(&format!("{key}.pitch"), "vessel.pitch", m.pitch, "deg");
+            }
+        }
     }
 }

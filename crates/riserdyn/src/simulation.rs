@@ -25,6 +25,8 @@ use crate::output::{RecordError, Recorder, Sample};
 use crate::statics::{solve_statics, StaticSolution, StaticsError, StaticsOptions};
 use crate::stiffness::{add_tangent, BlockSink, FreeNodes, TangentWeights, FREE_NODE_BANDWIDTH};
 use crate::vec2::Vec2;
+use crate::vessel::{carries, VesselError, VesselPath};
+use std::sync::Arc;
 
 /// Why a simulation could not start or did not finish.
 #[derive(Debug, thiserror::Error)]
@@ -39,6 +41,9 @@ pub enum SimulationError {
     /// The static solution did not converge.
     #[error("no static start: {0}")]
     Statics(StaticsError),
+    /// The vessel cannot move as given (its RAOs or its history do not cover the run).
+    #[error("{0}")]
+    Vessel(VesselError),
     /// The solution diverged.
     #[error("the simulation diverged at t = {time:.6} s near node {node} of {nodes}: {detail}")]
     Diverged {
@@ -60,6 +65,12 @@ pub enum SimulationError {
         /// The last output time recorded, s.
         time: f64,
     },
+}
+
+impl From<VesselError> for SimulationError {
+    fn from(e: VesselError) -> Self {
+        Self::Vessel(e)
+    }
 }
 
 impl From<CatenaryError> for SimulationError {
@@ -614,15 +625,26 @@ impl Simulation {
     /// would dip below the seabed.
     pub fn new(case: &Case) -> Result<Self, SimulationError> {
         case.validate().map_err(SimulationError::Invalid)?;
+        let vessel = match &case.ends.vessel {
+            Some(v) => Some((v, Arc::new(VesselPath::new(case, v)?))),
+            None => None,
+        };
+        let pin =
+            |mean: Vec2, motion: &Option<crate::model::HarmonicMotion>, top: bool| match &vessel {
+                Some((v, path)) if carries(v, top) => PinPath {
+                    mean: mean + Vec2::new(v.offset, 0.0),
+                    motion: None,
+                    vessel: Some(path.clone()),
+                },
+                _ => PinPath {
+                    mean,
+                    motion: motion.clone(),
+                    vessel: None,
+                },
+            };
         let pins = [
-            PinPath {
-                mean: case.ends.bottom,
-                motion: case.ends.bottom_motion.clone(),
-            },
-            PinPath {
-                mean: case.ends.top,
-                motion: case.ends.top_motion.clone(),
-            },
+            pin(case.ends.bottom, &case.ends.bottom_motion, false),
+            pin(case.ends.top, &case.ends.top_motion, true),
         ];
         let (r, sea) = (&case.riser, &case.sea);
         let bottom = pins[0].at(0.0).position;

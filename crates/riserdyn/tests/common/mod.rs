@@ -26,6 +26,7 @@ pub fn paper_case() -> Case {
             top: Vec2::new(1200.0, -5.0),
             bottom_motion: None,
             top_motion: None,
+            vessel: None,
         },
         sea: Sea {
             density: 1024.0,
