@@ -120,6 +120,7 @@ pub fn warnings(case: &Case) -> Vec<String> {
             ));
         }
     }
+    out.extend(troughs_reaching_the_top(case));
     for (key, mean, motion) in [
         (
             "ends.bottom_motion",
@@ -185,6 +186,45 @@ pub fn warnings(case: &Case) -> Vec<String> {
         }
     }
     out
+}
+
+/// The largest crest or trough amplitude expected of the case's waves, m: the regular
+/// wave's H/2; for an irregular sea the most probable largest of the N = duration / T_p
+/// waves of a narrow-banded Gaussian sea, σ sqrt(2 ln N) (Rayleigh; Longuet-Higgins
+/// 1952), σ² the components' variance Σ a²/2.
+pub fn largest_amplitude(case: &Case) -> f64 {
+    let Some(w) = case.waves.as_ref().filter(|w| !w.is_calm()) else {
+        return 0.0;
+    };
+    match &w.kind {
+        WaveKind::Regular { height, .. } => 0.5 * height,
+        WaveKind::Irregular(sea) => {
+            let variance: f64 = sea
+                .components()
+                .iter()
+                .map(|c| 0.5 * c.amplitude * c.amplitude)
+                .sum();
+            let waves = (case.simulation.duration / w.peak_period().unwrap_or(1.0))
+                .max(std::f64::consts::E);
+            (2.0 * variance * waves.ln()).sqrt()
+        }
+    }
+}
+
+/// A wave whose troughs reach down to the top pin leaves the top of the riser in air
+/// part of the time, which the model does not represent.
+fn troughs_reaching_the_top(case: &Case) -> Option<String> {
+    let depth = -case.ends.top.y;
+    let a = largest_amplitude(case);
+    (a >= depth).then(|| {
+        format!(
+            "the waves' largest expected trough, {a:.2} m below the mean level, reaches the top \
+             pin at ends.top y = {} m: the model holds the whole riser submerged (buoyancy, \
+             added mass and drag as if under water) and extrapolates the wave kinematics above \
+             the mean level",
+            case.ends.top.y
+        )
+    })
 }
 
 /// A ramp shorter than a tenth of the motion's period starts it almost at once: an
