@@ -20,6 +20,7 @@ use std::time::Instant;
 
 use anyhow::Context;
 use clap::{Parser, Subcommand};
+use riserdyn::environment::Wave;
 use riserdyn::{RunReport, Simulation};
 use riserdyn_io::case::{default_case_text, load_case_file, load_case_str, LoadedCase};
 use riserdyn_io::results::{ResultsLayout, ResultsWriter};
@@ -207,6 +208,15 @@ fn check(case: Option<&Path>, overrides: &[String]) -> Result<(), Failure> {
         c.bottom_tension() / 1e3,
         c.laid_length()
     );
+    if let Some(Wave::Irregular(w)) = sim.system().environment().wave() {
+        let (lo, hi) = w.frequencies();
+        println!(
+            "Irregular sea: {} components from {lo:.4} to {hi:.4} Hz, significant height of \
+             the components {:.3} m.",
+            w.len(),
+            w.significant_height()
+        );
+    }
     println!("A run would take {estimate}.");
     Ok(())
 }
@@ -503,5 +513,25 @@ fn summary(loaded: &LoadedCase, sim: &Simulation, ended: &Ended, wall: f64) -> s
             "bottom_tension_n": c.bottom_tension(),
             "laid_length_m": c.laid_length(),
         },
+        "irregular_sea": irregular_sea(sim),
     })
+}
+
+/// What an irregular sea became (null otherwise): its components, their significant
+/// height and frequencies, and the fast kinematics' grid step and lattice spacing.
+fn irregular_sea(sim: &Simulation) -> serde_json::Value {
+    match sim.system().environment().wave() {
+        Some(Wave::Irregular(w)) => {
+            let (lo, hi) = w.frequencies();
+            json!({
+                "components": w.len(),
+                "significant_height_of_components_m": w.significant_height(),
+                "lowest_frequency_hz": lo,
+                "highest_frequency_hz": hi,
+                "kinematics_interval_s": w.interval(),
+                "kinematics_cell_m": w.cell(),
+            })
+        }
+        _ => serde_json::Value::Null,
+    }
 }

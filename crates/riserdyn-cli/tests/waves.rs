@@ -156,6 +156,14 @@ fn a_seed_gives_the_same_sea_and_its_elevation_is_written() {
     assert_eq!(waves["kind"], "jonswap");
     assert_eq!(waves["components"], 200);
     assert_eq!(waves["seed"], 7);
+    // What the sea became: 200 components over [0.5, 3] / Tp carrying 99 % of the
+    // energy (4 sqrt(m0) of DNV's JONSWAP is 1 % below Hs at this gamma).
+    let sea = &summary["irregular_sea"];
+    assert_eq!(sea["components"], 200);
+    let hs = sea["significant_height_of_components_m"].as_f64().unwrap();
+    assert!((hs / 6.0 - 1.0).abs() < 0.02, "{hs}");
+    assert!(sea["lowest_frequency_hz"].as_f64().unwrap() > 0.05);
+    assert!(sea["highest_frequency_hz"].as_f64().unwrap() < 0.3);
     // The default gamma of DNV-RP-C205 for Tp / sqrt(Hs) = 4.08.
     let gamma = waves["gamma"].as_f64().unwrap();
     assert!((gamma - (5.75 - 1.15 * 10.0 / 6.0_f64.sqrt()).exp()).abs() < 1e-12);

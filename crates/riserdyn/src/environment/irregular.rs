@@ -216,6 +216,31 @@ impl IrregularWave {
         self.interval
     }
 
+    /// Lattice spacing of the fast evaluation's reference points, m.
+    pub fn cell(&self) -> f64 {
+        self.cell
+    }
+
+    /// The significant height of the components, 4 sqrt(Σ a²/2), m (the spectrum's H_s
+    /// less the energy outside the frequency range).
+    pub fn significant_height(&self) -> f64 {
+        4.0 * self
+            .components
+            .iter()
+            .map(|c| 0.5 * c.amplitude * c.amplitude)
+            .sum::<f64>()
+            .sqrt()
+    }
+
+    /// The lowest and highest component frequencies, Hz.
+    pub fn frequencies(&self) -> (f64, f64) {
+        let f = |c: &Component| c.omega / std::f64::consts::TAU;
+        (
+            self.components.first().map_or(f64::NAN, f),
+            self.components.last().map_or(f64::NAN, f),
+        )
+    }
+
     /// Water surface elevation η (m) at horizontal position `x` (m) and time `t` (s).
     pub fn elevation(&self, x: f64, t: f64) -> f64 {
         let (ramp, _, _) = ramp_factor(t, self.ramp);
