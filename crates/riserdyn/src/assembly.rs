@@ -50,6 +50,52 @@ impl Sym2 {
     }
 }
 
+/// The constants of the Morison loads and added mass of a half element.
+#[derive(Clone, Copy, Debug)]
+struct Morison {
+    rho: f64,
+    cd: f64,
+    ca: f64,
+    d_e: f64,
+    a_e: f64,
+    nu: f64,
+    added_mass_per_length: f64,
+}
+
+impl Morison {
+    /// The half element of unstretched length `half` (m) and tangent `tj` at a node:
+    /// drag and inertia on the normal relative velocity `relative` (m/s) and water
+    /// acceleration `a_w` (m/s²), the axial Froude-Krylov force, added mass on the
+    /// normal acceleration, and half the element's `contents` (weight, and mass when it
+    /// moves with the pipe), added to the node's force `f` (N) and mass `mass` (kg).
+    /// Inlined: called twice per node in the force loop.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn half_element(
+        &self,
+        half: f64,
+        tj: Vec2,
+        contents: &ContentsState,
+        relative: Vec2,
+        a_w: Vec2,
+        f: &mut Vec2,
+        mass: &mut Sym2,
+    ) {
+        let drag = drag_per_length(self.rho, self.cd, self.d_e, normal_component(relative, tj));
+        let inertia = inertia_per_length(self.rho, self.ca, self.a_e, normal_component(a_w, tj))
+            + axial_froude_krylov_per_length(self.rho, self.a_e, self.nu, a_w, tj);
+        *f += (drag + inertia) * half;
+        // Added mass on the normal acceleration, B = I − t tᵀ (eq. 7).
+        let ma = self.added_mass_per_length * half;
+        mass.xx += ma * (1.0 - tj.x * tj.x);
+        mass.xy -= ma * tj.x * tj.y;
+        mass.yy += ma * (1.0 - tj.y * tj.y);
+        f.y -= 0.5 * contents.weight;
+        mass.xx += 0.5 * contents.mass;
+        mass.yy += 0.5 * contents.mass;
+    }
+}
+
 /// The nodes whose nodal loads an evaluation assembles.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Nodes {
@@ -410,26 +456,14 @@ impl RiserSystem {
             r.added_mass_coefficient,
             r.outer_diameter,
         );
-        let added_mass_per_length = rho * ca * a_e;
-        let nu = r.poisson_ratio;
-        // The half element `j` of node `i`: drag and inertia on its normal relative
-        // velocity and water acceleration, added mass, half the contents.
-        let half_element = |j: usize, relative: Vec2, a_w: Vec2, f: &mut Vec2, mass: &mut Sym2| {
-            let half = 0.5 * unstretched[j];
-            let tj = tangent[j];
-            let drag = drag_per_length(rho, cd, d_e, normal_component(relative, tj));
-            let inertia = inertia_per_length(rho, ca, a_e, normal_component(a_w, tj))
-                + axial_froude_krylov_per_length(rho, a_e, nu, a_w, tj);
-            *f += (drag + inertia) * half;
-            // Added mass on the normal acceleration, B = I − t tᵀ (eq. 7).
-            let ma = added_mass_per_length * half;
-            mass.xx += ma * (1.0 - tj.x * tj.x);
-            mass.xy -= ma * tj.x * tj.y;
-            mass.yy += ma * (1.0 - tj.y * tj.y);
-            // Contents: half the element's weight, and its mass when it moves with the pipe.
-            f.y -= 0.5 * contents[j].weight;
-            mass.xx += 0.5 * contents[j].mass;
-            mass.yy += 0.5 * contents[j].mass;
+        let morison = Morison {
+            rho,
+            cd,
+            ca,
+            d_e,
+            a_e,
+            nu: r.poisson_ratio,
+            added_mass_per_length: rho * ca * a_e,
         };
         // First the water kinematics at every node (a long chain of dependent operations
         // per node, which overlap when run back to back rather than between the loads
@@ -438,10 +472,12 @@ impl RiserSystem {
             Nodes::All => [0..n + 1, 0..0],
             Nodes::Pins => [0..1, n..n + 1],
         };
-        let nodes = ranges.iter().flat_map(|r| r.clone());
-        self.environment
-            .node_kinematics(t, pos, nodes.clone(), &mut ws.wave_cache, &mut ws.water);
-        for i in nodes {
+        for r in &ranges {
+            self.environment
+                .node_kinematics(t, pos, r.clone(), &mut ws.wave_cache, &mut ws.water);
+        }
+        // Range by range: a flattened iterator costs a branch per node.
+        for i in ranges.into_iter().flatten() {
             let (u_w, a_w) = ws.water[i];
             let mut f = Vec2::new(0.0, -self.weight_per_length * tributary[i]);
             let m = node_mass[i];
@@ -452,10 +488,27 @@ impl RiserSystem {
             };
             let relative = u_w - vel[i];
             if i > 0 {
-                half_element(i - 1, relative, a_w, &mut f, &mut mass);
+                let j = i - 1;
+                morison.half_element(
+                    0.5 * unstretched[j],
+                    tangent[j],
+                    &contents[j],
+                    relative,
+                    a_w,
+                    &mut f,
+                    &mut mass,
+                );
             }
             if i < n {
-                half_element(i, relative, a_w, &mut f, &mut mass);
+                morison.half_element(
+                    0.5 * unstretched[i],
+                    tangent[i],
+                    &contents[i],
+                    relative,
+                    a_w,
+                    &mut f,
+                    &mut mass,
+                );
             }
             if self.coriolis {
                 f += self.coriolis_force(i, vel, ws);

@@ -104,14 +104,13 @@ impl Environment {
     }
 
     /// The kinematics (velocity m/s, acceleration m/s²) at time `t` (s) of the nodes at
-    /// `pos` (m) whose indices `nodes` gives, into `out[i]`: exact for a regular wave,
-    /// by the fast evaluation of [`irregular`] (state kept in `cache`) for an irregular
-    /// sea.
+    /// `pos` (m) whose indices are `nodes`, into `out[i]`: exact for a regular wave, by
+    /// the fast evaluation of [`irregular`] (state kept in `cache`) for an irregular sea.
     pub fn node_kinematics(
         &self,
         t: f64,
         pos: &[Vec2],
-        nodes: impl Iterator<Item = usize> + Clone,
+        nodes: std::ops::Range<usize>,
         cache: &mut WaveCache,
         out: &mut [(Vec2, Vec2)],
     ) {
@@ -119,15 +118,15 @@ impl Environment {
             Some(Wave::Irregular(w)) => {
                 w.node_kinematics(t, pos, nodes.clone(), cache, out);
                 if let Some(c) = &self.current {
-                    for i in nodes {
-                        out[i].0.x += current_velocity(c, pos[i].y);
+                    for (o, p) in out[nodes.clone()].iter_mut().zip(&pos[nodes]) {
+                        o.0.x += current_velocity(c, p.y);
                     }
                 }
             }
             _ => {
                 let water = self.at_time(t);
-                for i in nodes {
-                    out[i] = water.kinematics(pos[i]);
+                for (o, p) in out[nodes.clone()].iter_mut().zip(&pos[nodes]) {
+                    *o = water.kinematics(*p);
                 }
             }
         }
