@@ -203,6 +203,8 @@ struct RiserOde<'a> {
     pos: Vec<Vec2>,
     vel: Vec<Vec2>,
     pin_states: [PinState; 2],
+    /// Time of `pin_states`, s (NaN: none yet).
+    pin_time: f64,
     /// Time of the last evaluation, s.
     time: f64,
     /// Per-element contents fields for output: p_i (Pa), ρ (kg/m³), U (m/s).
@@ -230,7 +232,12 @@ impl RiserOde<'_> {
     /// and velocities `v` (m/s) and the pins' paths at time `t` (s).
     fn set_nodes(&mut self, t: f64, x: &[f64], v: &[f64]) {
         let n = self.system.elements();
-        self.pin_states = [self.pins[0].at(t), self.pins[1].at(t)];
+        // The pins' paths are functions of time alone: Newton's iterations of a step
+        // and its output sample share one (a vessel's sums over the wave components).
+        if t.to_bits() != self.pin_time.to_bits() {
+            self.pin_states = [self.pins[0].at(t), self.pins[1].at(t)];
+            self.pin_time = t;
+        }
         self.pos[0] = self.pin_states[0].position;
         self.vel[0] = self.pin_states[0].velocity;
         self.pos[n] = self.pin_states[1].position;
@@ -898,6 +905,7 @@ impl Simulation {
             pos: vec![Vec2::ZERO; n + 1],
             vel: vec![Vec2::ZERO; n + 1],
             pin_states: [PinState::default(); 2],
+            pin_time: f64::NAN,
             time: 0.0,
             contents_fields: std::array::from_fn(|_| vec![0.0; n]),
             elevation_x: self.elevation_x(),

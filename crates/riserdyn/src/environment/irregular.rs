@@ -343,13 +343,20 @@ impl IrregularWave {
             let z = node.origin;
             node.factors.clear();
             for c in &self.components {
-                let (fx, _) = depth_factors(c.k, z.y, self.depth, c.inv_depth);
+                // The horizontal depth factor (e^{ky} + e^{−k(y+2d)}) / (1 − e^{−2kd}) from
+                // the one exponential e^{ky}; e^{ky} in deep water, where the reflected
+                // term is 0 (and e^{ky} may underflow to 0: no division then).
+                let e_up = (c.k * z.y).exp();
+                let fx = if c.reflected > 0.0 {
+                    (e_up + c.reflected / e_up) * c.inv_depth
+                } else {
+                    e_up
+                };
                 if fx < NEGLIGIBLE_DECAY {
                     break; // by increasing k the factors only decrease below the surface
                 }
                 let aw = c.amplitude * c.omega * c.inv_depth;
                 let (s, co) = sin_cos(c.k * z.x);
-                let e_up = (c.k * z.y).exp();
                 let direct = C(co, -s).scale(aw * e_up);
                 let reflected = if c.reflected > 0.0 {
                     C(co, s).scale(aw * c.reflected / e_up)
