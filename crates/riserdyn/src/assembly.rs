@@ -472,7 +472,7 @@ impl RiserSystem {
             Nodes::All => [0..n + 1, 0..0],
             Nodes::Pins => [0..1, n..n + 1],
         };
-        for r in &ranges {
+        for r in ranges.iter().filter(|r| !r.is_empty()) {
             self.environment
                 .node_kinematics(t, pos, r.clone(), &mut ws.wave_cache, &mut ws.water);
         }

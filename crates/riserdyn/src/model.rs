@@ -434,6 +434,23 @@ impl Waves {
         }
     }
 
+    /// The waves' components, the regular wave as one (amplitude H/2), by increasing
+    /// frequency ([`IrregularSea::components`] for a sea).
+    pub fn components(&self) -> Vec<WaveComponent> {
+        match &self.kind {
+            WaveKind::Regular {
+                height,
+                period,
+                phase,
+            } => vec![WaveComponent {
+                amplitude: 0.5 * height,
+                period: *period,
+                phase: *phase,
+            }],
+            WaveKind::Irregular(sea) => sea.components(),
+        }
+    }
+
     /// The regular wave's period, s, if the waves are a regular wave that is not calm.
     pub fn regular_period(&self) -> Option<f64> {
         match self.kind {

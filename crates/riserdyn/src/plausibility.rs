@@ -198,8 +198,8 @@ pub fn largest_amplitude(case: &Case) -> f64 {
     };
     match &w.kind {
         WaveKind::Regular { height, .. } => 0.5 * height,
-        WaveKind::Irregular(sea) => {
-            let variance: f64 = sea
+        WaveKind::Irregular(_) => {
+            let variance: f64 = w
                 .components()
                 .iter()
                 .map(|c| 0.5 * c.amplitude * c.amplitude)

@@ -21,9 +21,7 @@
 //!   the samples, continuous acceleration).
 
 use crate::environment::waves::{ramp_factor, wavenumber};
-use crate::model::{
-    CarriedPins, Case, MotionSample, Rao, Vessel, VesselMotion, WaveComponent, WaveKind,
-};
+use crate::model::{CarriedPins, Case, MotionSample, Rao, Vessel, VesselMotion, WaveComponent};
 use crate::vec2::Vec2;
 
 /// A motion's value, rate and acceleration (m, m/s, m/s²; or rad, rad/s, rad/s²).
@@ -186,24 +184,13 @@ fn rao_at(table: &[Rao], period: f64, motion: impl Fn(&Rao) -> (f64, f64)) -> Op
     Some((ca.0 + u * (cb.0 - ca.0), ca.1 + u * (cb.1 - ca.1)))
 }
 
-/// The wave components of `case` (the regular wave as one), with their circular
+/// The wave components of `case` ([`crate::model::Waves::components`]), with their circular
 /// frequency and wave number: (component, ω, k).
 fn wave_components(case: &Case) -> Vec<(WaveComponent, f64, f64)> {
     let Some(w) = case.waves.as_ref().filter(|w| !w.is_calm()) else {
         return Vec::new();
     };
-    let list = match &w.kind {
-        WaveKind::Regular {
-            height,
-            period,
-            phase,
-        } => vec![WaveComponent {
-            amplitude: 0.5 * height,
-            period: *period,
-            phase: *phase,
-        }],
-        WaveKind::Irregular(sea) => sea.components(),
-    };
+    let list = w.components();
     list.into_iter()
         .filter(|c| c.amplitude > 0.0)
         .map(|c| {

@@ -45,7 +45,7 @@
 //! is that of a few dozen multiplications, whatever the number of components; per grid
 //! time and node it is proportional to the components that reach the node.
 
-use super::waves::{depth_factors, inv_depth_factor, ramp_factor, wavenumber};
+use super::waves::{airy_kinematics, depth_factors, inv_depth_factor, ramp_factor, wavenumber};
 use crate::model::{IrregularSea, WaveTheory};
 use crate::trig::sin_cos;
 use crate::vec2::Vec2;
@@ -256,11 +256,15 @@ impl IrregularWave {
     pub fn kinematics(&self, p: Vec2, t: f64) -> (Vec2, Vec2) {
         let (mut u, mut a) = (Vec2::ZERO, Vec2::ZERO);
         for c in &self.components {
-            let (fx, fy) = depth_factors(c.k, p.y, self.depth, c.inv_depth);
-            let (s, co) = sin_cos(c.k * p.x - c.omega * t + c.phase);
-            let aw = c.amplitude * c.omega;
-            u += Vec2::new(aw * fx * co, aw * fy * s);
-            a += Vec2::new(aw * c.omega * fx * s, -aw * c.omega * fy * co);
+            let f = depth_factors(c.k, p.y, self.depth, c.inv_depth);
+            let (du, da) = airy_kinematics(
+                c.amplitude,
+                c.omega,
+                f,
+                sin_cos(c.k * p.x - c.omega * t + c.phase),
+            );
+            u += du;
+            a += da;
         }
         let (r, dr, _) = ramp_factor(t, self.ramp);
         (u * r, a * r + u * dr)

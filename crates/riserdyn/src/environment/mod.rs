@@ -5,7 +5,7 @@ pub mod irregular;
 pub mod spectrum;
 pub mod waves;
 
-use crate::model::{Case, WaveComponent, WaveKind};
+use crate::model::{Case, WaveKind};
 use crate::vec2::Vec2;
 use current::current_velocity;
 use irregular::{IrregularWave, WaveCache};
@@ -47,17 +47,8 @@ impl Environment {
             .as_ref()
             .filter(|w| !w.is_calm())
             .map(|w| match &w.kind {
-                WaveKind::Regular {
-                    height,
-                    period,
-                    phase,
-                } => {
-                    let c = WaveComponent {
-                        amplitude: 0.5 * height,
-                        period: *period,
-                        phase: *phase,
-                    };
-                    Wave::Regular(AiryWave::new(&c, w.theory, w.ramp, g, d))
+                WaveKind::Regular { .. } => {
+                    Wave::Regular(AiryWave::new(&w.components()[0], w.theory, w.ramp, g, d))
                 }
                 WaveKind::Irregular(sea) => {
                     Wave::Irregular(IrregularWave::new(sea, w.theory, w.ramp, g, d))

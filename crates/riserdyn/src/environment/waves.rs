@@ -94,6 +94,25 @@ pub(crate) fn depth_factors(k: f64, y: f64, depth: Option<f64>, inv_depth: f64) 
     }
 }
 
+/// One Airy component's water velocity (m/s) and local acceleration (m/s²) (the module
+/// doc's formulas): amplitude `a` (m), circular frequency `omega` (rad/s), the depth
+/// factors (f_x, f_y) of [`depth_factors`] and (sin θ, cos θ) of its phase
+/// θ = k x − ω t + φ. ∂/∂t of cos θ is ω sin θ, of sin θ is −ω cos θ.
+#[inline]
+pub(crate) fn airy_kinematics(
+    a: f64,
+    omega: f64,
+    f: (f64, f64),
+    phase: (f64, f64),
+) -> (Vec2, Vec2) {
+    let ((fx, fy), (s, c)) = (f, phase);
+    let aw = a * omega;
+    (
+        Vec2::new(aw * fx * c, aw * fy * s),
+        Vec2::new(aw * omega * fx * s, -aw * omega * fy * c),
+    )
+}
+
 /// Smooth build-up factor r(t) = (1 − cos(π t / T_r)) / 2 for t < T_r, 1 after, and
 /// its time derivative (1/s). Used for waves and for prescribed end motions.
 pub fn ramp_factor(t: f64, ramp: f64) -> (f64, f64, f64) {
@@ -192,10 +211,7 @@ impl WaveAtTime<'_> {
         let (sin_kx, cos_kx) = crate::trig::sin_cos(k * p.x);
         let c = cos_kx * self.cos_b + sin_kx * self.sin_b;
         let s = sin_kx * self.cos_b - cos_kx * self.sin_b;
-        let aw = w.amplitude * w.omega;
-        let u = Vec2::new(aw * fx * c, aw * fy * s);
-        // ∂/∂t of cos θ is ω sin θ, of sin θ is −ω cos θ.
-        let a = Vec2::new(aw * w.omega * fx * s, -aw * w.omega * fy * c);
+        let (u, a) = airy_kinematics(w.amplitude, w.omega, (fx, fy), (s, c));
         (u * self.ramp, a * self.ramp + u * self.ramp_rate)
     }
 }
