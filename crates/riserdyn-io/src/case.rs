@@ -28,8 +28,8 @@ use miette::{LabeledSpan, NamedSource, SourceSpan};
 use riserdyn::model::{
     AxialDamping, CarriedPins, Case, Contents, Current, Discretisation, Ends, Flow, HarmonicMotion,
     Integrator, IrregularSea, Mesh, MotionSample, Rao, Riser, Sea, Seabed, Section, Simulation,
-    SlugModel, SlugPhase, Start, Vessel, VesselMotion, WaveComponent, WaveKind, WaveSpectrum,
-    WaveTheory, Waves,
+    SlugModel, SlugPhase, Start, Stretching, Vessel, VesselMotion, WaveComponent, WaveKind,
+    WaveSpectrum, WaveTheory, Waves,
 };
 use riserdyn::Vec2;
 use serde::{Deserialize, Serialize};
@@ -571,6 +571,10 @@ const KEYS: &[(&str, &str)] = &[
         "a number, the x of the elevation output (m)",
     ),
     ("waves.theory", "one of \"deep\", \"finite\""),
+    (
+        "waves.stretching",
+        "one of \"wheeler\", \"vertical\", \"none\"",
+    ),
     ("waves.ramp", "a number ≥ 0 (s)"),
     ("current", "a table [current]"),
     (
@@ -1325,6 +1329,16 @@ struct RawWaves {
     ramp: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     elevation_x: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    stretching: Option<RawStretching>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+enum RawStretching {
+    Wheeler,
+    Vertical,
+    None,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
@@ -1426,6 +1440,11 @@ impl RawWaves {
             }),
             ramp: Some(w.ramp),
             elevation_x: w.elevation_x,
+            stretching: Some(match w.stretching {
+                Stretching::Wheeler => RawStretching::Wheeler,
+                Stretching::Vertical => RawStretching::Vertical,
+                Stretching::None => RawStretching::None,
+            }),
             ..RawWaves::default()
         };
         let sea = match &w.kind {
@@ -2198,6 +2217,12 @@ impl Conversion {
             RawTheory::Finite => WaveTheory::Finite,
         };
         let ramp = w.ramp.unwrap_or(defaults::WAVE_RAMP);
+        let stretching = match w.stretching {
+            None => Stretching::default(),
+            Some(RawStretching::Wheeler) => Stretching::Wheeler,
+            Some(RawStretching::Vertical) => Stretching::Vertical,
+            Some(RawStretching::None) => Stretching::None,
+        };
         let regular = |c: &mut Self| WaveKind::Regular {
             height: c.number("waves.height", w.height),
             period: c.number("waves.period", w.period),
@@ -2210,6 +2235,7 @@ impl Conversion {
                     theory,
                     ramp,
                     elevation_x: w.elevation_x,
+                    stretching,
                 }
             }
             Jonswap => {
@@ -2276,6 +2302,7 @@ impl Conversion {
             theory,
             ramp,
             elevation_x: w.elevation_x,
+            stretching,
         }
     }
 
@@ -2741,6 +2768,7 @@ output_interval = 0.1
                 theory: WaveTheory::Deep,
                 ramp: 20.0,
                 elevation_x: None,
+                stretching: Stretching::None,
             }),
             current: None,
             seabed: None,
@@ -2867,6 +2895,7 @@ output_interval = 0.1
                 theory: WaveTheory::Deep,
                 ramp: 0.0,
                 elevation_x: None,
+                stretching: Stretching::Wheeler,
             })
         );
         assert_eq!(

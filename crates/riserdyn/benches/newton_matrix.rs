@@ -47,7 +47,7 @@ fn newton_matrix(elements: usize) -> BandMatrix {
         stiffness: 0.3 * h * h,
         damping: 0.6 * h,
     };
-    add_tangent(system, 0.0, pos, &vel, &ws, weights, &mut sink);
+    add_tangent(system, pos, &vel, &ws, weights, &mut sink);
     m
 }
 

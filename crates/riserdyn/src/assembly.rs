@@ -4,9 +4,11 @@
 //! Element j joins node j to node j + 1 (node 0 is the lower pin). Per element the
 //! assembly evaluates tangent, length, strain, pressures, wall and effective tension
 //! (eq. 11), axial damping (eq. 21); per interior node the bending moment (eq. 14), and
-//! per element the shear (eq. 19). Per node it adds the submerged weight (eq. 12), the
-//! Morison drag and inertia of each adjacent half element with that element's normal
-//! (eq. 13), and the seabed (eq. 23, Fig. 5). Distributed loads and masses use the
+//! per element the shear (eq. 19). Per node it adds the weight and the buoyancy (eq. 12),
+//! the Morison drag and inertia of each adjacent half element with that element's
+//! normal (eq. 13), these and the added mass on the half element's part below the
+//! instantaneous surface ([`crate::loads::free_surface`]), and the seabed (eq. 23,
+//! Fig. 5). Distributed loads and masses use the
 //! unstretched length (mass and, with ν = 0.5, the wall's volume are conserved).
 
 use crate::environment::irregular::WaveCache;
@@ -15,11 +17,12 @@ use crate::loads::axial::{effective_tension, external_pressure, strain, wall_ten
 use crate::loads::bending::{bending_moment, shear_force, turning_angle};
 use crate::loads::contents::{ContentsState, InternalFlow};
 use crate::loads::damping::damping_tension;
+use crate::loads::free_surface::{midpoint_height, wet_fraction};
 use crate::loads::morison::{
     axial_froude_krylov_per_length, drag_per_length, inertia_per_length, normal_component,
 };
 use crate::loads::seabed::{friction, normal_reaction};
-use crate::loads::weight::submerged_weight_per_length;
+use crate::loads::weight::{buoyancy_per_length, submerged_weight_per_length};
 use crate::model::{Case, Riser, Seabed};
 use crate::vec2::Vec2;
 
@@ -63,17 +66,19 @@ struct Morison {
 }
 
 impl Morison {
-    /// The half element of unstretched length `half` (m) and tangent `tj` at a node:
-    /// drag and inertia on the normal relative velocity `relative` (m/s) and water
-    /// acceleration `a_w` (m/s²), the axial Froude-Krylov force, added mass on the
-    /// normal acceleration, and half the element's `contents` (weight, and mass when it
-    /// moves with the pipe), added to the node's force `f` (N) and mass `mass` (kg).
-    /// Inlined: called twice per node in the force loop.
+    /// The half element of unstretched length `half` (m), its fraction `wet` (0 to 1)
+    /// under water, and tangent `tj` at a node: drag and inertia on the normal relative
+    /// velocity `relative` (m/s) and water acceleration `a_w` (m/s²), the axial
+    /// Froude-Krylov force and added mass on the normal acceleration, all on the wet
+    /// length, and half the element's `contents` (weight, and mass when it moves with
+    /// the pipe), added to the node's force `f` (N) and mass `mass` (kg). Inlined:
+    /// called twice per node in the force loop.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn half_element(
         &self,
         half: f64,
+        wet: f64,
         tj: Vec2,
         contents: &ContentsState,
         relative: Vec2,
@@ -84,9 +89,10 @@ impl Morison {
         let drag = drag_per_length(self.rho, self.cd, self.d_e, normal_component(relative, tj));
         let inertia = inertia_per_length(self.rho, self.ca, self.a_e, normal_component(a_w, tj))
             + axial_froude_krylov_per_length(self.rho, self.a_e, self.nu, a_w, tj);
-        *f += (drag + inertia) * half;
+        let wet_length = half * wet;
+        *f += (drag + inertia) * wet_length;
         // Added mass on the normal acceleration, B = I − t tᵀ (eq. 7).
-        let ma = self.added_mass_per_length * half;
+        let ma = self.added_mass_per_length * wet_length;
         mass.xx += ma * (1.0 - tj.x * tj.x);
         mass.xy -= ma * tj.x * tj.y;
         mass.yy += ma * (1.0 - tj.y * tj.y);
@@ -102,6 +108,28 @@ enum Nodes {
     All,
     /// Node 0 and node N.
     Pins,
+}
+
+impl Nodes {
+    /// The nodes whose water an evaluation needs (two ranges): those whose loads it
+    /// assembles and, for the pins, their neighbours, whose surface elevation the
+    /// pins' half elements' wet part needs.
+    fn water(self, elements: usize) -> [std::ops::Range<usize>; 2] {
+        let n = elements;
+        match self {
+            Nodes::All => [0..n + 1, 0..0],
+            Nodes::Pins => [0..2, n - 1..n + 1],
+        }
+    }
+
+    /// The nodes whose loads an evaluation assembles (two ranges).
+    fn loads(self, elements: usize) -> [std::ops::Range<usize>; 2] {
+        let n = elements;
+        match self {
+            Nodes::All => [0..n + 1, 0..0],
+            Nodes::Pins => [0..1, n..n + 1],
+        }
+    }
 }
 
 /// Per-element and per-node constants of the discretised riser, and its environment.
@@ -132,6 +160,10 @@ pub struct RiserSystem {
     contents_mass_min: f64,
     /// Submerged weight of the empty pipe per unit length, N/m.
     weight_per_length: f64,
+    /// Weight in air of the empty pipe per unit length, N/m.
+    weight_in_air_per_length: f64,
+    /// Buoyancy per unit length under water, N/m.
+    buoyancy_per_length: f64,
 }
 
 /// Scratch buffers and results of one force evaluation; sized once, reused every call.
@@ -153,8 +185,11 @@ pub struct Workspace {
     pub force: Vec<Vec2>,
     /// Nodal mass matrices, kg.
     pub mass: Vec<Sym2>,
-    /// Water velocity (m/s) and acceleration (m/s²) at each node.
+    /// Water velocity (m/s) and acceleration (m/s²) at each node
+    /// ([`crate::environment::EnvironmentAtTime::water`]).
     pub water: Vec<(Vec2, Vec2)>,
+    /// Surface elevation η above or below each node, m.
+    pub surface: Vec<f64>,
     /// The irregular sea's per-node state ([`crate::environment::irregular`]).
     pub wave_cache: WaveCache,
 }
@@ -173,6 +208,7 @@ impl Workspace {
             force: vec![Vec2::ZERO; n + 1],
             mass: vec![Sym2::default(); n + 1],
             water: vec![(Vec2::ZERO, Vec2::ZERO); n + 1],
+            surface: vec![0.0; n + 1],
             wave_cache: WaveCache::default(),
         }
     }
@@ -242,6 +278,12 @@ impl RiserSystem {
                 r.outer_area(),
                 case.sea.gravity,
             ),
+            weight_in_air_per_length: r.mass_per_length * case.sea.gravity,
+            buoyancy_per_length: buoyancy_per_length(
+                case.sea.density,
+                r.outer_area(),
+                case.sea.gravity,
+            ),
         }
     }
 
@@ -290,6 +332,26 @@ impl RiserSystem {
             + self.flow.as_ref().map_or(0.0, |f| {
                 f.mean_density() * self.riser.inner_area() * self.gravity
             })
+    }
+
+    /// Buoyancy per unit length of pipe under water, ρ_w g A_e, N/m.
+    pub fn buoyancy_per_length(&self) -> f64 {
+        self.buoyancy_per_length
+    }
+
+    /// The fraction (0 to 1) under the surface of node `i`'s half of element `j`
+    /// (j = i − 1 or i), for node positions `pos` (m) and surface elevations above or
+    /// below them `surface` (m) ([`crate::loads::free_surface`]).
+    pub fn half_element_wet_fraction(
+        &self,
+        pos: &[Vec2],
+        surface: &[f64],
+        i: usize,
+        j: usize,
+    ) -> f64 {
+        let k = if j == i { i + 1 } else { i - 1 };
+        let (h_i, h_k) = (pos[i].y - surface[i], pos[k].y - surface[k]);
+        wet_fraction(h_i, midpoint_height(h_i, h_k))
     }
 
     /// The pressure and momentum terms' contents-independent part at elevation `y`:
@@ -468,18 +530,43 @@ impl RiserSystem {
         // First the water kinematics at every node (a long chain of dependent operations
         // per node, which overlap when run back to back rather than between the loads
         // of node after node), then the loads.
-        let ranges = match nodes {
-            Nodes::All => [0..n + 1, 0..0],
-            Nodes::Pins => [0..1, n..n + 1],
-        };
-        for r in ranges.iter().filter(|r| !r.is_empty()) {
-            self.environment
-                .node_kinematics(t, pos, r.clone(), &mut ws.wave_cache, &mut ws.water);
+        for r in nodes.water(n).iter().filter(|r| !r.is_empty()) {
+            self.environment.node_kinematics(
+                t,
+                pos,
+                r.clone(),
+                &mut ws.wave_cache,
+                &mut ws.water,
+                &mut ws.surface,
+            );
         }
+        let surface = &ws.surface[..=n];
         // Range by range: a flattened iterator costs a branch per node.
-        for i in ranges.into_iter().flatten() {
+        for i in nodes.loads(n).into_iter().flatten() {
             let (u_w, a_w) = ws.water[i];
-            let mut f = Vec2::new(0.0, -self.weight_per_length * tributary[i]);
+            // The wet fractions of the node's halves of its elements (1 for a missing
+            // one, which has no length).
+            let wet = |j: usize| self.half_element_wet_fraction(pos, surface, i, j);
+            let (wet_below, wet_above) = (
+                if i > 0 { wet(i - 1) } else { 1.0 },
+                if i < n { wet(i) } else { 1.0 },
+            );
+            let weight = if wet_below == 1.0 && wet_above == 1.0 {
+                self.weight_per_length * tributary[i]
+            } else {
+                let wet_length = 0.5
+                    * (if i > 0 {
+                        wet_below * unstretched[i - 1]
+                    } else {
+                        0.0
+                    } + if i < n {
+                        wet_above * unstretched[i]
+                    } else {
+                        0.0
+                    });
+                self.weight_in_air_per_length * tributary[i] - self.buoyancy_per_length * wet_length
+            };
+            let mut f = Vec2::new(0.0, -weight);
             let m = node_mass[i];
             let mut mass = Sym2 {
                 xx: m,
@@ -491,6 +578,7 @@ impl RiserSystem {
                 let j = i - 1;
                 morison.half_element(
                     0.5 * unstretched[j],
+                    wet_below,
                     tangent[j],
                     &contents[j],
                     relative,
@@ -502,6 +590,7 @@ impl RiserSystem {
             if i < n {
                 morison.half_element(
                     0.5 * unstretched[i],
+                    wet_above,
                     tangent[i],
                     &contents[i],
                     relative,

@@ -346,6 +346,27 @@ pub struct Waves {
     /// Horizontal position x at which the elevation is written out, m (None: the top
     /// pin's x).
     pub elevation_x: Option<f64>,
+    /// How the kinematics reach up to the instantaneous surface (docs/model.md,
+    /// "Free surface").
+    pub stretching: Stretching,
+}
+
+/// How linear wave kinematics, defined up to the mean water level, are taken up to the
+/// instantaneous surface η (docs/model.md, "Free surface"). Above η there is no water
+/// and no kinematics, whichever the method.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Stretching {
+    /// Wheeler (1970): the kinematics at y are the linear ones at
+    /// y' = d (y − η) / (d + η), d the water depth, which maps the water column
+    /// [−d, η] onto [−d, 0]. The default.
+    #[default]
+    Wheeler,
+    /// Above the mean water level, the kinematics at y = 0 (constant up to η); below
+    /// it, unchanged.
+    Vertical,
+    /// The linear kinematics extrapolated above the mean water level as they are (the
+    /// paper's, whose riser stays below the troughs).
+    None,
 }
 
 /// A regular wave or an irregular sea.
@@ -1304,15 +1325,6 @@ impl Case {
         let e = &self.ends;
         c.point_within("ends.bottom", e.bottom, "ends.coordinate");
         c.point_within("ends.top", e.top, "ends.coordinate");
-        for (key, p) in [("ends.bottom", e.bottom), ("ends.top", e.top)] {
-            if p.y >= 0.0 {
-                c.fail(
-                    key,
-                    format!("[{}, {}]", p.x, p.y),
-                    "y < 0 (m): the model holds the whole riser submerged, below mean water level",
-                );
-            }
-        }
         if let Some(m) = &e.bottom_motion {
             c.motion("ends.bottom_motion", m);
         }

@@ -6,7 +6,8 @@
 
 use crate::environment::waves::finite_depth_wavenumber;
 use crate::model::{
-    Case, HarmonicMotion, Integrator, InvalidParameter, IrregularSea, WaveKind, WaveSpectrum,
+    Case, HarmonicMotion, Integrator, InvalidParameter, IrregularSea, Stretching, WaveKind,
+    WaveSpectrum,
 };
 use crate::simulation::shortest_forcing_period;
 
@@ -120,7 +121,7 @@ pub fn warnings(case: &Case) -> Vec<String> {
             ));
         }
     }
-    out.extend(troughs_reaching_the_top(case));
+    out.extend(extrapolated_kinematics(case));
     for (key, mean, motion) in [
         (
             "ends.bottom_motion",
@@ -211,18 +212,25 @@ pub fn largest_amplitude(case: &Case) -> f64 {
     }
 }
 
-/// A wave whose troughs reach down to the top pin leaves the top of the riser in air
-/// part of the time, which the model does not represent.
-fn troughs_reaching_the_top(case: &Case) -> Option<String> {
-    let depth = -case.ends.top.y;
-    let a = largest_amplitude(case);
-    (a >= depth).then(|| {
+/// Linear kinematics extrapolated above the mean water level (`waves.stretching =
+/// "none"`) where the riser reaches above it: they grow as e^{k y} between the mean
+/// level and the crests, which overstates them.
+fn extrapolated_kinematics(case: &Case) -> Option<String> {
+    let w = case.waves.as_ref().filter(|w| !w.is_calm())?;
+    let (key, y) = [
+        ("ends.top", case.ends.top.y),
+        ("ends.bottom", case.ends.bottom.y),
+    ]
+    .into_iter()
+    .max_by(|a, b| a.1.total_cmp(&b.1))?;
+    (w.stretching == Stretching::None && y > 0.0).then(|| {
         format!(
-            "the waves' largest expected trough, {a:.2} m below the mean level, reaches the top \
-             pin at ends.top y = {} m: the model holds the whole riser submerged (buoyancy, \
-             added mass and drag as if under water) and extrapolates the wave kinematics above \
-             the mean level",
-            case.ends.top.y
+            "waves.stretching = \"none\" with {key} at y = {y} m, above the mean water level: \
+             between the mean level and the crests (the largest expected {:.2} m) the wave \
+             kinematics are linear theory extrapolated, which grows as e^(k y) and overstates \
+             them; \"wheeler\" (the default) or \"vertical\" stretching takes them to the \
+             surface",
+            largest_amplitude(case)
         )
     })
 }

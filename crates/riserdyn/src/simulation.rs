@@ -369,7 +369,6 @@ impl MechanicalSystem for RiserOde<'_> {
         let weights = TangentWeights { stiffness, damping };
         add_tangent(
             self.system,
-            self.time,
             &self.pos,
             &self.vel,
             &self.ws,

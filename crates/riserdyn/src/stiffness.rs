@@ -8,13 +8,17 @@
 //!
 //! The change of the effective tension with the elevation through the pressures,
 //! ∂N/∂y_mid = (1 − 2ν)(−ρ_w g A_e + ρ_m g A_i) (docs/model.md, "Axial: wall and effective tension"; zero for
-//! ν = 0.5), makes K slightly non-symmetric. Weight (constant) adds nothing.
+//! ν = 0.5; the external part only below the mean water level), makes K slightly
+//! non-symmetric. Weight (constant) adds nothing; the buoyancy of a half element cut by
+//! the surface changes with the heights of its ends (the waterplane stiffness,
+//! [`crate::loads::free_surface::wet_fraction_gradient`]).
 
 use crate::assembly::{RiserSystem, Workspace};
 use crate::banded::BandMatrix;
 use crate::loads::axial::axial_tangent;
 use crate::loads::bending::bending_tangent;
 use crate::loads::damping::{damping_tangent, damping_tension};
+use crate::loads::free_surface::{midpoint_height, wet_fraction_gradient};
 use crate::loads::morison::drag_tangent;
 use crate::loads::seabed::{friction_tangent, normal_reaction, normal_reaction_tangent};
 use crate::vec2::{plus, scale, Mat2, Vec2};
@@ -87,9 +91,9 @@ pub struct TangentWeights {
     pub damping: f64,
 }
 
-/// Adds `weights.stiffness` K + `weights.damping` C of `system` at time `t` (s) in the
-/// state `pos` (m), `vel` (m/s) to `sink`, all N + 1 nodes; `ws` must hold
-/// [`RiserSystem::evaluate`] at that state. Each term is the tangent of its load
+/// Adds `weights.stiffness` K + `weights.damping` C of `system` in the state `pos` (m),
+/// `vel` (m/s) to `sink`, all N + 1 nodes; `ws` must hold [`RiserSystem::evaluate`] at
+/// that state (and its time: the water kinematics and surface are taken from it). Each term is the tangent of its load
 /// function in [`crate::loads`]:
 /// * axial ([`axial_tangent`]) on the element's full axial force, effective tension
 ///   plus damping tension, and the change of the effective tension with the midpoint's
@@ -97,17 +101,19 @@ pub struct TangentWeights {
 /// * bending ([`bending_tangent`]);
 /// * seabed normal reaction and friction ([`normal_reaction_tangent`],
 ///   [`friction_tangent`]);
+/// * the buoyancy of the half elements cut by the surface, through their wet length
+///   (the surface held fixed);
 /// * damping: axial structural damping ([`damping_tangent`]), normal drag on each
 ///   half element ([`drag_tangent`]), seabed dashpot and friction.
 ///
 /// Left out (a Newton iteration built on this tangent is a modified Newton for them):
+/// the change of the Morison loads and added mass with a cut half element's wet length,
 /// the change of the mass matrix and of the Morison inertia with the element
 /// directions, of the drag with the element direction, of the damping force with the
 /// element direction, the Coriolis force, and the dependence of the internal friction
 /// loss and of slug model 2's wavelength on the geometry.
 pub fn add_tangent(
     system: &RiserSystem,
-    t: f64,
     pos: &[Vec2],
     vel: &[Vec2],
     ws: &Workspace,
@@ -121,10 +127,16 @@ pub fn add_tangent(
     let (rho_w, g) = system.water();
     let (kw, cw) = (weights.stiffness, weights.damping);
     let rho_m = system.flow().map_or(0.0, |f| f.mean_density());
-    // ∂N/∂y_mid through the pressures (docs/model.md, "Axial: wall and effective tension"; zero for ν = 0.5).
-    let dn_dy =
-        (1.0 - 2.0 * r.poisson_ratio) * (-rho_w * g * r.outer_area() + rho_m * g * r.inner_area());
+    // ∂N/∂y_mid through the pressures (docs/model.md, "Axial: wall and effective tension"; zero for ν = 0.5),
+    // the external pressure's part only under the mean water level.
+    let dn_dy_internal = (1.0 - 2.0 * r.poisson_ratio) * rho_m * g * r.inner_area();
+    let dn_dy_external = -(1.0 - 2.0 * r.poisson_ratio) * rho_w * g * r.outer_area();
     for j in 0..n {
+        let dn_dy = if pos[j].y + pos[j + 1].y > 0.0 {
+            dn_dy_internal
+        } else {
+            dn_dy_internal + dn_dy_external
+        };
         let (tj, len) = (ws.tangent[j], ws.length[j]);
         let rate = (vel[j + 1] - vel[j]).dot(tj);
         let force = ws.tension_effective[j] + damping_tension(damping[j], rate);
@@ -164,19 +176,41 @@ pub fn add_tangent(
         }
     }
     if cw != 0.0 && r.drag_coefficient > 0.0 {
-        let water = system.environment().at_time(t);
-        for i in 0..=n {
-            let (u_w, _) = water.kinematics(pos[i]);
-            let relative = u_w - vel[i];
+        for (i, (water, v)) in ws.water.iter().zip(vel).enumerate() {
+            let relative = water.0 - *v;
             let mut c = [[0.0; 2]; 2];
-            // The node's half of each adjacent element.
+            // The node's half of each adjacent element, on its wet length.
             let adjacent = i.saturating_sub(1)..(i + 1).min(n);
-            for (t, l) in ws.tangent[adjacent.clone()].iter().zip(&l0[adjacent]) {
+            for ((j, t), l) in adjacent
+                .clone()
+                .zip(&ws.tangent[adjacent.clone()])
+                .zip(&l0[adjacent])
+            {
+                let wet = system.half_element_wet_fraction(pos, &ws.surface, i, j);
                 let per_length =
                     drag_tangent(rho_w, r.drag_coefficient, r.outer_diameter, relative, *t);
-                c = plus(c, scale(per_length, 0.5 * l));
+                c = plus(c, scale(per_length, 0.5 * l * wet));
             }
             sink.add_block(i, i, scale(c, cw));
+        }
+    }
+    if kw != 0.0 {
+        // F_y,i = b (l_j / 2) f(h_i, (h_i + h_k) / 2) for node i's half of element j
+        // (other node k), h = y − η: −∂F_y,i/∂y_i and −∂F_y,i/∂y_k.
+        let b = system.buoyancy_per_length();
+        for (j, l) in l0.iter().enumerate() {
+            for (i, k) in [(j, j + 1), (j + 1, j)] {
+                let (h_i, h_k) = (pos[i].y - ws.surface[i], pos[k].y - ws.surface[k]);
+                let (d_node, d_mid) = wet_fraction_gradient(h_i, midpoint_height(h_i, h_k));
+                if d_node == 0.0 && d_mid == 0.0 {
+                    continue;
+                }
+                let c = b * 0.5 * l * kw;
+                let own = [[0.0, 0.0], [0.0, -c * (d_node + 0.5 * d_mid)]];
+                let other = [[0.0, 0.0], [0.0, -c * 0.5 * d_mid]];
+                sink.add_block(i, i, own);
+                sink.add_block(i, k, other);
+            }
         }
     }
     if let Some(b) = system.seabed() {
@@ -224,7 +258,7 @@ fn add_stiffness_at_rest(system: &RiserSystem, pos: &[Vec2], t: f64, sink: &mut 
         stiffness: 1.0,
         damping: 0.0,
     };
-    add_tangent(system, t, pos, &rest, &ws, weights, sink);
+    add_tangent(system, pos, &rest, &ws, weights, sink);
 }
 
 /// The tangent stiffness (N/m) of every node, free or pinned, of `system` at rest in

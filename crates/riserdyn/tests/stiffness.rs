@@ -120,7 +120,7 @@ fn analytic_damping_matches_finite_differences_of_the_velocity() {
         stiffness: 0.0,
         damping: 1.0,
     };
-    add_tangent(system, t, &pos, &vel, &ws, weights, &mut damping);
+    add_tangent(system, &pos, &vel, &ws, weights, &mut damping);
     let (worst, size) = against_central_differences(&damping, 1e-6, |node, axis, d| {
         system.evaluate(t, &pos, &bumped(&vel, node, axis, d), &mut ws);
         ws.force.clone()

@@ -1,5 +1,5 @@
-//! Waves whose troughs reach the top pin are warned of: the model holds the riser
-//! submerged.
+//! The largest expected crest of a sea, and the warning of extrapolated kinematics above
+//! the mean water level.
 
 mod common;
 
@@ -8,7 +8,8 @@ use riserdyn::model::*;
 use riserdyn::plausibility::{largest_amplitude, warnings};
 
 #[test]
-fn the_largest_amplitude_of_a_sea_follows_rayleigh_and_deep_troughs_are_warned_of() {
+fn the_largest_amplitude_of_a_sea_follows_rayleigh_and_unstretched_kinematics_above_the_water_are_warned_of(
+) {
     // Explicit components: σ² = Σ a²/2 = 1; 1000 waves of the largest one's period.
     let list = vec![
         WaveComponent {
@@ -35,18 +36,24 @@ fn the_largest_amplitude_of_a_sea_follows_rayleigh_and_deep_troughs_are_warned_o
         theory: WaveTheory::Deep,
         ramp: 0.0,
         elevation_x: None,
+        stretching: Stretching::None,
     });
     let a = largest_amplitude(&case);
     assert!((a - (2.0 * 1000.0_f64.ln()).sqrt()).abs() < 1e-12, "{a}");
-    // 3.7 m against the top pin 5 m down: no warning; 2 m down: a warning.
-    let reaches = |c: &Case| {
+    let extrapolated = |c: &Case| {
         warnings(c)
             .iter()
-            .any(|w| w.contains("reaches the top pin"))
+            .any(|w| w.contains("linear theory extrapolated"))
     };
-    assert!(!reaches(&case));
-    case.ends.top.y = -2.0;
-    assert!(reaches(&case));
-    // The paper's regular wave (3 m) stays clear of its 5 m deep top pin.
-    assert!(!reaches(&paper_case()));
+    // The top pin below the mean level: nothing of the riser is above it.
+    assert!(!extrapolated(&case));
+    // Above it, with no stretching: warned of, with the largest expected crest.
+    case.ends.top.y = 2.0;
+    assert!(extrapolated(&case));
+    assert!(warnings(&case).iter().any(|w| w.contains("3.72 m")));
+    // Stretched: not.
+    if let Some(w) = &mut case.waves {
+        w.stretching = Stretching::Wheeler;
+    }
+    assert!(!extrapolated(&case));
 }

@@ -45,8 +45,10 @@
 //! is that of a few dozen multiplications, whatever the number of components; per grid
 //! time and node it is proportional to the components that reach the node.
 
-use super::waves::{airy_kinematics, depth_factors, inv_depth_factor, ramp_factor, wavenumber};
-use crate::model::{IrregularSea, WaveTheory};
+use super::waves::{
+    airy_kinematics, depth_factors, inv_depth_factor, kinematics_elevation, ramp_factor, wavenumber,
+};
+use crate::model::{IrregularSea, Stretching, WaveTheory};
 use crate::trig::sin_cos;
 use crate::vec2::Vec2;
 
@@ -55,6 +57,12 @@ pub const CELL_PHASE: f64 = 0.2;
 
 /// Grid times per shortest component period.
 pub const SAMPLES_PER_PERIOD: f64 = 12.0;
+
+/// Grid times per shortest component period of the surface elevation: half as many as
+/// the kinematics', whose sums at a grid time cost as much as theirs at a surface
+/// node. The Hermite error (ω Δt)⁴/384 is 3e-3 of the shortest component's amplitude,
+/// about a millimetre in a sea whose short components are centimetres high.
+pub const SURFACE_SAMPLES_PER_PERIOD: f64 = 6.0;
 
 /// A component whose depth factor (e^{k y} in deep water) at a node's reference point is
 /// below this is left out of that node's kinematics: less than a millionth of its
@@ -85,6 +93,12 @@ pub struct IrregularWave {
     cell: f64,
     /// Grid time step Δt, s.
     interval: f64,
+    /// Grid time step of the surface elevation, s.
+    surface_interval: f64,
+    /// How the kinematics reach the instantaneous surface.
+    stretching: Stretching,
+    /// Water depth d of the stretching, m.
+    sea_depth: f64,
     /// Per component, kⁿ ω^q at index 3q + n (n, q = 0, 1, 2): the real weights of the
     /// n-th space and q-th time derivative.
     weights: Vec<[f64; 9]>,
@@ -118,6 +132,16 @@ impl C {
 /// The sums at one grid time: `s[q][n]` = ∂^q/∂t^q of W_n.
 type Sums = [[C; 3]; 3];
 
+/// What a per-node state of the fast evaluation sums.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Field {
+    /// The conjugate velocity: reference points on the lattice in x and y.
+    Velocity,
+    /// The surface elevation η = Re Σ a e^{−ikx} τ: reference points on the lattice in
+    /// x, at y = 0, on the grid of [`SURFACE_SAMPLES_PER_PERIOD`].
+    Elevation,
+}
+
 /// One node's reference point, spatial factors and grid-time sums.
 #[derive(Clone, Debug, Default)]
 struct NodeWave {
@@ -139,21 +163,27 @@ pub struct WaveCache {
     nodes: Vec<NodeWave>,
     /// τ_i at recent grid times (a few: Newton's retries go back a step).
     phasors: Vec<(i64, Vec<C>)>,
+    /// The surface elevation's states of the nodes, and its phasors.
+    surface: Vec<NodeWave>,
+    surface_phasors: Vec<(i64, Vec<C>)>,
 }
 
 /// How many grid times' phasors are kept.
 const KEPT_PHASORS: usize = 4;
 
 impl IrregularWave {
-    /// The sea of `sea` by `theory`, built up over `ramp` s, in water of gravity
-    /// `gravity` (m/s²) and depth `depth` (m).
+    /// The sea of `sea` by `theory`, built up over `ramp` s, its kinematics taken up to
+    /// the surface by `stretching`, in water of gravity `gravity` (m/s²) and depth
+    /// `depth` (m).
     pub fn new(
         sea: &IrregularSea,
         theory: WaveTheory,
         ramp: f64,
+        stretching: Stretching,
         gravity: f64,
         depth: f64,
     ) -> Self {
+        let sea_depth = depth;
         let components: Vec<Component> = sea
             .components()
             .iter()
@@ -197,6 +227,13 @@ impl IrregularWave {
             } else {
                 f64::INFINITY
             },
+            surface_interval: if omega_max > 0.0 {
+                std::f64::consts::TAU / omega_max / SURFACE_SAMPLES_PER_PERIOD
+            } else {
+                f64::INFINITY
+            },
+            stretching,
+            sea_depth,
             weights,
         }
     }
@@ -251,8 +288,18 @@ impl IrregularWave {
             .sum::<f64>()
     }
 
+    /// The surface elevation η above or below `p` (m) at time `t` (s), and the water
+    /// velocity (m/s) and acceleration (m/s²) at p stretched to the surface (those of
+    /// the surface point below p when p is above the water), summed directly.
+    pub fn water(&self, p: Vec2, t: f64) -> (f64, Vec2, Vec2) {
+        let eta = self.elevation(p.x, t);
+        let y = kinematics_elevation(self.stretching, p.y, eta, self.sea_depth);
+        let (u, a) = self.kinematics(Vec2::new(p.x, y), t);
+        (eta, u, a)
+    }
+
     /// Water particle velocity (m/s) and acceleration (m/s²) at `p` (m) and time `t` (s),
-    /// summed directly over the components.
+    /// summed directly over the components, linear theory at p as it is.
     pub fn kinematics(&self, p: Vec2, t: f64) -> (Vec2, Vec2) {
         let (mut u, mut a) = (Vec2::ZERO, Vec2::ZERO);
         for c in &self.components {
@@ -270,9 +317,10 @@ impl IrregularWave {
         (u * r, a * r + u * dr)
     }
 
-    /// The kinematics (velocity m/s, acceleration m/s²) at time `t` (s) of the nodes at
-    /// `pos` (m) whose indices `nodes` gives, into `out[i]`, by the fast evaluation of the
-    /// module doc with the per-node state in `cache`.
+    /// The surface elevation η (m, into `surface[i]`) above or below the nodes at `pos`
+    /// (m) whose indices `nodes` gives, and their water velocity (m/s) and acceleration
+    /// (m/s²) stretched to the surface (into `out[i]`), at time `t` (s), by the fast
+    /// evaluation of the module doc with the per-node state in `cache`.
     pub fn node_kinematics(
         &self,
         t: f64,
@@ -280,73 +328,83 @@ impl IrregularWave {
         nodes: impl Iterator<Item = usize>,
         cache: &mut WaveCache,
         out: &mut [(Vec2, Vec2)],
+        surface: &mut [f64],
     ) {
         if cache.nodes.len() != pos.len() {
             cache.nodes = vec![NodeWave::default(); pos.len()];
+            cache.surface = vec![NodeWave::default(); pos.len()];
         }
         let (r, dr, _) = ramp_factor(t, self.ramp);
-        let m = (t / self.interval).floor();
-        let grid = m as i64;
-        // Position of t in [t_m, t_{m+1}] and the cubic Hermite basis there.
-        let s = t / self.interval - m;
-        let h = self.interval;
-        let (h00, h10, h01, h11) = (
-            (1.0 + 2.0 * s) * (1.0 - s) * (1.0 - s),
-            s * (1.0 - s) * (1.0 - s) * h,
-            s * s * (3.0 - 2.0 * s),
-            s * s * (s - 1.0) * h,
-        );
+        let velocity = GridTime::new(t, self.interval);
+        let elevation = GridTime::new(t, self.surface_interval);
         for i in nodes {
             let p = pos[i];
-            let cell = (
-                (p.x / self.cell).floor() as i64,
-                (p.y / self.cell).floor() as i64,
+            let cx = (p.x / self.cell).floor() as i64;
+            let node = &mut cache.surface[i];
+            self.prepare(
+                node,
+                &mut cache.surface_phasors,
+                (cx, 0),
+                elevation.grid,
+                Field::Elevation,
             );
-            self.prepare(&mut cache.nodes[i], &mut cache.phasors, cell, grid);
-            let node = &cache.nodes[i];
+            let eta = r * node
+                .interpolate(&elevation, 0, C(p.x - node.origin.x, 0.0))
+                .0;
+            surface[i] = eta;
+            let p = Vec2::new(
+                p.x,
+                kinematics_elevation(self.stretching, p.y, eta, self.sea_depth),
+            );
+            let cell = (cx, (p.y / self.cell).floor() as i64);
+            let node = &mut cache.nodes[i];
+            self.prepare(
+                node,
+                &mut cache.phasors,
+                cell,
+                velocity.grid,
+                Field::Velocity,
+            );
             let d = p - node.origin;
             let delta = C(d.x, d.y);
-            let (s0, s1) = (&node.sums[0], &node.sums[1]);
-            // q = 0 (value) and its rate, q = 1 (rate) and its rate: Hermite in time,
-            // then the Taylor series in δ.
-            let at = |q: usize| {
-                let mut value = C::default();
-                let mut power = C(1.0, 0.0);
-                for (n, factorial) in [(0, 1.0), (1, 1.0), (2, 2.0)] {
-                    let v = s0[q][n]
-                        .scale(h00)
-                        .add(s0[q + 1][n].scale(h10))
-                        .add(s1[q][n].scale(h01))
-                        .add(s1[q + 1][n].scale(h11));
-                    value = value.add(v.mul(power).scale(1.0 / factorial));
-                    power = power.mul(delta);
-                }
-                value
-            };
-            let (w, wt) = (at(0), at(1));
+            let (w, wt) = (
+                node.interpolate(&velocity, 0, delta),
+                node.interpolate(&velocity, 1, delta),
+            );
             let u = Vec2::new(w.0, -w.1);
             let a = Vec2::new(wt.0, -wt.1);
             out[i] = (u * r, a * r + u * dr);
         }
     }
 
-    /// Brings `node` to lattice cell `cell` and grid times m = `grid`, `grid` + 1.
+    /// Brings `node` to lattice cell `cell` and grid times m = `grid`, `grid` + 1 of
+    /// `field`.
     fn prepare(
         &self,
         node: &mut NodeWave,
         phasors: &mut Vec<(i64, Vec<C>)>,
         cell: (i64, i64),
         grid: i64,
+        field: Field,
     ) {
         if node.cell != Some(cell) {
             node.cell = Some(cell);
             node.origin = Vec2::new(
                 (cell.0 as f64 + 0.5) * self.cell,
-                (cell.1 as f64 + 0.5) * self.cell,
+                match field {
+                    Field::Velocity => (cell.1 as f64 + 0.5) * self.cell,
+                    Field::Elevation => 0.0,
+                },
             );
             let z = node.origin;
             node.factors.clear();
             for c in &self.components {
+                let (s, co) = sin_cos(c.k * z.x);
+                if field == Field::Elevation {
+                    node.factors
+                        .push((C(co, -s).scale(c.amplitude), C::default()));
+                    continue;
+                }
                 // The horizontal depth factor (e^{ky} + e^{−k(y+2d)}) / (1 − e^{−2kd}) from
                 // the one exponential e^{ky}; e^{ky} in deep water, where the reflected
                 // term is 0 (and e^{ky} may underflow to 0: no division then).
@@ -360,7 +418,6 @@ impl IrregularWave {
                     break; // by increasing k the factors only decrease below the surface
                 }
                 let aw = c.amplitude * c.omega * c.inv_depth;
-                let (s, co) = sin_cos(c.k * z.x);
                 let direct = C(co, -s).scale(aw * e_up);
                 let reflected = if c.reflected > 0.0 {
                     C(co, s).scale(aw * c.reflected / e_up)
@@ -375,26 +432,37 @@ impl IrregularWave {
             Some(g) if g == grid => {}
             Some(g) if g + 1 == grid => {
                 node.sums[0] = node.sums[1];
-                node.sums[1] = self.sums(node, phasors, grid + 1);
+                node.sums[1] = self.sums(node, phasors, grid + 1, field);
                 node.grid = Some(grid);
             }
             _ => {
-                node.sums[0] = self.sums(node, phasors, grid);
-                node.sums[1] = self.sums(node, phasors, grid + 1);
+                node.sums[0] = self.sums(node, phasors, grid, field);
+                node.sums[1] = self.sums(node, phasors, grid + 1, field);
                 node.grid = Some(grid);
             }
         }
     }
 
-    /// The sums of `node` at grid time `grid`.
+    /// The sums of `node` at grid time `grid` of `field`.
     ///
     /// The direct term's n-th space and q-th time derivative multiplies it by
     /// (−ik)ⁿ (iω)^q = kⁿ ω^q i^{3n+q}, the reflected term's by (ik)ⁿ (−iω)^q =
     /// kⁿ ω^q i^{n+3q}: the real weights kⁿ ω^q are summed per component (interleaved
     /// real and imaginary accumulators, which the compiler pairs into vector
-    /// operations) and the powers of i applied once to each sum.
-    fn sums(&self, node: &NodeWave, phasors: &mut Vec<(i64, Vec<C>)>, grid: i64) -> Sums {
-        let tau = self.phasors(phasors, grid);
+    /// operations) and the powers of i applied once to each sum. The elevation has
+    /// direct terms only.
+    fn sums(
+        &self,
+        node: &NodeWave,
+        phasors: &mut Vec<(i64, Vec<C>)>,
+        grid: i64,
+        field: Field,
+    ) -> Sums {
+        let interval = match field {
+            Field::Velocity => self.interval,
+            Field::Elevation => self.surface_interval,
+        };
+        let tau = self.phasors(phasors, grid, interval);
         let kept = node.factors.len();
         let weights = &self.weights[..kept];
         let tau = &tau[..kept];
@@ -405,7 +473,7 @@ impl IrregularWave {
             tau.iter().copied(),
             weights,
         );
-        let reflected = if self.depth.is_some() {
+        let reflected = if self.depth.is_some() && field == Field::Velocity {
             weighted_sums(
                 node.factors.iter().map(|f| f.1),
                 tau.iter().map(|t| C(t.0, -t.1)),
@@ -426,12 +494,13 @@ impl IrregularWave {
         s
     }
 
-    /// τ_i = e^{i(ω_i t_m − φ_i)} at grid time m = `grid`, from the kept ones or computed.
-    fn phasors<'a>(&self, kept: &'a mut Vec<(i64, Vec<C>)>, grid: i64) -> &'a [C] {
+    /// τ_i = e^{i(ω_i t_m − φ_i)} at grid time t_m = `grid` · `interval`, from the kept
+    /// ones or computed.
+    fn phasors<'a>(&self, kept: &'a mut Vec<(i64, Vec<C>)>, grid: i64, interval: f64) -> &'a [C] {
         if let Some(j) = kept.iter().position(|(g, _)| *g == grid) {
             return &kept[j].1;
         }
-        let t = grid as f64 * self.interval;
+        let t = grid as f64 * interval;
         let tau = self
             .components
             .iter()
@@ -445,6 +514,51 @@ impl IrregularWave {
         }
         kept.push((grid, tau));
         &kept.last().expect("just pushed").1
+    }
+}
+
+/// A time's place on a grid of step h: t in [t_m, t_{m+1}], and the cubic Hermite
+/// basis there (h00, h10, h01, h11), the derivative ones scaled by h.
+struct GridTime {
+    grid: i64,
+    basis: [f64; 4],
+}
+
+impl GridTime {
+    fn new(t: f64, h: f64) -> Self {
+        let m = (t / h).floor();
+        let s = t / h - m;
+        Self {
+            grid: m as i64,
+            basis: [
+                (1.0 + 2.0 * s) * (1.0 - s) * (1.0 - s),
+                s * (1.0 - s) * (1.0 - s) * h,
+                s * s * (3.0 - 2.0 * s),
+                s * s * (s - 1.0) * h,
+            ],
+        }
+    }
+}
+
+impl NodeWave {
+    /// The q-th time derivative of the summed field at offset `delta` from the
+    /// reference point and the time of `at`: Hermite in time of the grid times' values
+    /// and rates, then the Taylor series in δ.
+    fn interpolate(&self, at: &GridTime, q: usize, delta: C) -> C {
+        let (s0, s1) = (&self.sums[0], &self.sums[1]);
+        let [h00, h10, h01, h11] = at.basis;
+        let mut value = C::default();
+        let mut power = C(1.0, 0.0);
+        for (n, factorial) in [(0, 1.0), (1, 1.0), (2, 2.0)] {
+            let v = s0[q][n]
+                .scale(h00)
+                .add(s0[q + 1][n].scale(h10))
+                .add(s1[q][n].scale(h01))
+                .add(s1[q + 1][n].scale(h11));
+            value = value.add(v.mul(power).scale(1.0 / factorial));
+            power = power.mul(delta);
+        }
+        value
     }
 }
 
@@ -501,8 +615,8 @@ mod tests {
                 discretisation: Discretisation::EqualEnergy,
                 seed: 0,
             };
-            let irregular = IrregularWave::new(&sea, theory, 20.0, 9.81, 80.0);
-            let regular = AiryWave::new(&c, theory, 20.0, 9.81, 80.0);
+            let irregular = IrregularWave::new(&sea, theory, 20.0, Stretching::None, 9.81, 80.0);
+            let regular = AiryWave::new(&c, theory, 20.0, Stretching::None, 9.81, 80.0);
             for (p, t) in [
                 (Vec2::new(12.0, -7.0), 3.3),
                 (Vec2::new(400.0, -60.0), 31.0),
@@ -520,14 +634,17 @@ mod tests {
 
     #[test]
     fn the_fast_evaluation_follows_the_direct_sum() {
-        // Nodes from the surface to 300 m down, moving, over a few grid intervals, deep
-        // and finite depth: within the bounds of the module doc, as a fraction of the
+        // Nodes from the surface to 300 m down, moving (the shallowest in and out of
+        // the water), over a few grid intervals, deep and finite depth, Wheeler
+        // stretching: within the bounds of the module doc, as a fraction of the
         // kinematics' size at the node.
         for theory in [WaveTheory::Deep, WaveTheory::Finite] {
-            let wave = IrregularWave::new(&jonswap(200), theory, 0.0, 9.81, 150.0);
+            let wave =
+                IrregularWave::new(&jonswap(200), theory, 0.0, Stretching::Wheeler, 9.81, 150.0);
             let mut cache = WaveCache::default();
             let mut out = vec![(Vec2::ZERO, Vec2::ZERO); 6];
-            let (mut worst_u, mut worst_a) = (0.0_f64, 0.0_f64);
+            let mut surface = vec![0.0; 6];
+            let (mut worst_u, mut worst_a, mut worst_eta) = (0.0_f64, 0.0_f64, 0.0_f64);
             for step in 0..400 {
                 let t = 100.0 + 0.037 * step as f64;
                 let pos: Vec<Vec2> = (0..6)
@@ -539,9 +656,10 @@ mod tests {
                         )
                     })
                     .collect();
-                wave.node_kinematics(t, &pos, 0..6, &mut cache, &mut out);
+                wave.node_kinematics(t, &pos, 0..6, &mut cache, &mut out, &mut surface);
                 for (i, p) in pos.iter().enumerate() {
-                    let (u, a) = wave.kinematics(*p, t);
+                    worst_eta = worst_eta.max((surface[i] - wave.elevation(p.x, t)).abs());
+                    let (_, u, a) = wave.water(*p, t);
                     let scale_u = wave.kinematics(Vec2::new(p.x, -2.0), t).0.norm().max(0.1);
                     let scale_a = wave.kinematics(Vec2::new(p.x, -2.0), t).1.norm().max(0.05);
                     worst_u = worst_u.max((out[i].0 - u).norm() / scale_u);
@@ -554,20 +672,31 @@ mod tests {
                 worst_u < 5e-4 && worst_a < 2e-3,
                 "{theory:?}: {worst_u:e} {worst_a:e}"
             );
+            // The elevation on its coarser grid: within a millimetre or two of the
+            // direct sum (Hs 6 m), the Hermite error of the shortest components.
+            assert!(worst_eta < 2e-3, "{theory:?}: elevation {worst_eta:e} m");
         }
     }
 
     #[test]
     fn the_fast_evaluation_does_not_depend_on_the_order_of_evaluation() {
-        let wave = IrregularWave::new(&jonswap(50), WaveTheory::Deep, 0.0, 9.81, 555.0);
+        let wave = IrregularWave::new(
+            &jonswap(50),
+            WaveTheory::Deep,
+            0.0,
+            Stretching::Wheeler,
+            9.81,
+            555.0,
+        );
         let p = vec![Vec2::new(10.3, -4.2)];
         let (mut a, mut b) = (WaveCache::default(), WaveCache::default());
-        let mut out = vec![(Vec2::ZERO, Vec2::ZERO)];
+        let (mut out, mut eta) = (vec![(Vec2::ZERO, Vec2::ZERO)], vec![0.0]);
         // Cache b has seen other times and another position first.
-        wave.node_kinematics(3.0, &[Vec2::new(90.0, -40.0)], 0..1, &mut b, &mut out);
-        wave.node_kinematics(57.0, &p, 0..1, &mut b, &mut out);
-        let first = out[0];
-        wave.node_kinematics(57.0, &p, 0..1, &mut a, &mut out);
-        assert_eq!(first, out[0]);
+        let far = [Vec2::new(90.0, -40.0)];
+        wave.node_kinematics(3.0, &far, 0..1, &mut b, &mut out, &mut eta);
+        wave.node_kinematics(57.0, &p, 0..1, &mut b, &mut out, &mut eta);
+        let first = (out[0], eta[0]);
+        wave.node_kinematics(57.0, &p, 0..1, &mut a, &mut out, &mut eta);
+        assert_eq!(first, (out[0], eta[0]));
     }
 }

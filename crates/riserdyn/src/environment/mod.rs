@@ -47,12 +47,22 @@ impl Environment {
             .as_ref()
             .filter(|w| !w.is_calm())
             .map(|w| match &w.kind {
-                WaveKind::Regular { .. } => {
-                    Wave::Regular(AiryWave::new(&w.components()[0], w.theory, w.ramp, g, d))
-                }
-                WaveKind::Irregular(sea) => {
-                    Wave::Irregular(IrregularWave::new(sea, w.theory, w.ramp, g, d))
-                }
+                WaveKind::Regular { .. } => Wave::Regular(AiryWave::new(
+                    &w.components()[0],
+                    w.theory,
+                    w.ramp,
+                    w.stretching,
+                    g,
+                    d,
+                )),
+                WaveKind::Irregular(sea) => Wave::Irregular(IrregularWave::new(
+                    sea,
+                    w.theory,
+                    w.ramp,
+                    w.stretching,
+                    g,
+                    d,
+                )),
             });
         Self {
             wave,
@@ -76,11 +86,10 @@ impl Environment {
         self.wave.as_ref().map_or(0.0, |w| w.elevation(x, t))
     }
 
-    /// Water velocity (m/s) and acceleration (m/s²) at `p` (m) and time `t` (s):
-    /// the wave's plus the current's (steady, so it adds no acceleration). An irregular
-    /// sea's is its direct sum over the components.
-    pub fn kinematics(&self, p: Vec2, t: f64) -> (Vec2, Vec2) {
-        self.at_time(t).kinematics(p)
+    /// The water at `p` (m) and time `t` (s) (see [`EnvironmentAtTime::water`]); an
+    /// irregular sea's by its direct sum over the components.
+    pub fn water(&self, p: Vec2, t: f64) -> Water {
+        self.at_time(t).water(p)
     }
 
     /// The environment frozen at time `t` (s), for evaluation at many points.
@@ -94,9 +103,10 @@ impl Environment {
         }
     }
 
-    /// The kinematics (velocity m/s, acceleration m/s²) at time `t` (s) of the nodes at
-    /// `pos` (m) whose indices are `nodes`, into `out[i]`: exact for a regular wave, by
-    /// the fast evaluation of [`irregular`] (state kept in `cache`) for an irregular sea.
+    /// The water at time `t` (s) of the nodes at `pos` (m) whose indices are `nodes`
+    /// (see [`EnvironmentAtTime::water`]): the kinematics into `out[i]` and the surface
+    /// elevation into `surface[i]`; exact for a regular wave, by the fast evaluation of
+    /// [`irregular`] (state kept in `cache`) for an irregular sea.
     pub fn node_kinematics(
         &self,
         t: f64,
@@ -104,23 +114,56 @@ impl Environment {
         nodes: std::ops::Range<usize>,
         cache: &mut WaveCache,
         out: &mut [(Vec2, Vec2)],
+        surface: &mut [f64],
     ) {
         match &self.wave {
             Some(Wave::Irregular(w)) => {
-                w.node_kinematics(t, pos, nodes.clone(), cache, out);
+                w.node_kinematics(t, pos, nodes.clone(), cache, out, surface);
                 if let Some(c) = &self.current {
-                    for (o, p) in out[nodes.clone()].iter_mut().zip(&pos[nodes]) {
-                        o.0.x += current_velocity(c, p.y);
+                    for ((o, p), eta) in out[nodes.clone()]
+                        .iter_mut()
+                        .zip(&pos[nodes.clone()])
+                        .zip(&surface[nodes])
+                    {
+                        o.0.x += current_velocity(c, below_surface(p.y, *eta));
                     }
                 }
             }
             _ => {
                 let water = self.at_time(t);
-                for (o, p) in out[nodes.clone()].iter_mut().zip(&pos[nodes]) {
-                    *o = water.kinematics(*p);
+                for ((o, s), p) in out[nodes.clone()]
+                    .iter_mut()
+                    .zip(&mut surface[nodes.clone()])
+                    .zip(&pos[nodes])
+                {
+                    let w = water.water(*p);
+                    *o = (w.velocity, w.acceleration);
+                    *s = w.surface;
                 }
             }
         }
+    }
+}
+
+/// The water at a point: the surface above or below it and the kinematics there.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Water {
+    /// Surface elevation η above or below the point, m (0: still water).
+    pub surface: f64,
+    /// Water velocity, m/s.
+    pub velocity: Vec2,
+    /// Water acceleration, m/s².
+    pub acceleration: Vec2,
+}
+
+/// The elevation `y` (m) of a point brought down to the surface `eta` (m) if above it;
+/// NaN stays NaN.
+#[inline]
+fn below_surface(y: f64, eta: f64) -> f64 {
+    if y > eta {
+        eta
+    } else {
+        y
     }
 }
 
@@ -139,17 +182,25 @@ pub struct EnvironmentAtTime<'a> {
 }
 
 impl EnvironmentAtTime<'_> {
-    /// Water velocity (m/s) and acceleration (m/s²) at `p` (m).
+    /// The water at `p` (m): the surface elevation η above or below it, and the velocity
+    /// (m/s) and acceleration (m/s²) there, the wave's by its stretching
+    /// ([`waves::kinematics_elevation`]) plus the current's (steady, so it adds no
+    /// acceleration) at p's elevation. Above the surface, those of the surface point
+    /// below p: the nearest water, which a half element cut by the surface has.
     #[inline]
-    pub fn kinematics(&self, p: Vec2) -> (Vec2, Vec2) {
-        let (mut u, a) = match &self.wave {
-            Some(WaveNow::Regular(w)) => w.kinematics(p),
-            Some(WaveNow::Irregular(w, t)) => w.kinematics(p, *t),
-            None => (Vec2::ZERO, Vec2::ZERO),
+    pub fn water(&self, p: Vec2) -> Water {
+        let (surface, mut velocity, acceleration) = match &self.wave {
+            Some(WaveNow::Regular(w)) => w.water(p),
+            Some(WaveNow::Irregular(w, t)) => w.water(p, *t),
+            None => (0.0, Vec2::ZERO, Vec2::ZERO),
         };
         if let Some(c) = self.current {
-            u.x += current_velocity(c, p.y);
+            velocity.x += current_velocity(c, below_surface(p.y, surface));
         }
-        (u, a)
+        Water {
+            surface,
+            velocity,
+            acceleration,
+        }
     }
 }

@@ -13,7 +13,7 @@
 //! The accelerations are the local time derivatives (linear theory). The hyperbolic
 //! ratios are evaluated in exponential form, so any kd is safe.
 
-use crate::model::{WaveComponent, WaveTheory};
+use crate::model::{Stretching, WaveComponent, WaveTheory};
 use crate::vec2::Vec2;
 
 /// A regular wave ready for evaluation.
@@ -34,6 +34,10 @@ pub struct AiryWave {
     inv_depth_factor: f64,
     /// Build-up time, s.
     ramp: f64,
+    /// How the kinematics reach the instantaneous surface.
+    stretching: Stretching,
+    /// Water depth d of the stretching, m.
+    sea_depth: f64,
 }
 
 /// Wave number of the finite-depth dispersion relation ω² = g k tanh(k d), solved by
@@ -113,6 +117,22 @@ pub(crate) fn airy_kinematics(
     )
 }
 
+/// The elevation (m) at which the linear kinematics are taken for a point at elevation
+/// `y` (m) under the instantaneous surface `eta` (m), by `stretching` in water of depth
+/// `depth` (m) (docs/model.md, "Free surface"). A point above the surface is first
+/// brought down to it: the nearest water below it. Wheeler (1970, *J. Petroleum
+/// Technology* 22, 359-367): y' = d (y − η) / (d + η), which maps [−d, η] onto [−d, 0];
+/// vertical: min(y, 0); none: y. A NaN elevation (a diverged state) stays NaN.
+#[inline]
+pub fn kinematics_elevation(stretching: Stretching, y: f64, eta: f64, depth: f64) -> f64 {
+    let y = if y > eta { eta } else { y };
+    match stretching {
+        Stretching::Wheeler => depth * (y - eta) / (depth + eta),
+        Stretching::Vertical => y.min(0.0),
+        Stretching::None => y,
+    }
+}
+
 /// Smooth build-up factor r(t) = (1 − cos(π t / T_r)) / 2 for t < T_r, 1 after, and
 /// its time derivative (1/s). Used for waves and for prescribed end motions.
 pub fn ramp_factor(t: f64, ramp: f64) -> (f64, f64, f64) {
@@ -132,15 +152,18 @@ pub fn ramp_factor(t: f64, ramp: f64) -> (f64, f64, f64) {
 
 impl AiryWave {
     /// Builds the wave of `component` (η = a cos(k x − ω t + φ)) by `theory`, built up
-    /// over `ramp` s, in water of gravity `gravity` (m/s²) and depth `depth` (m, used by
-    /// [`WaveTheory::Finite`]).
+    /// over `ramp` s, its kinematics taken up to the surface by `stretching`, in water
+    /// of gravity `gravity` (m/s²) and depth `depth` (m, used by [`WaveTheory::Finite`]
+    /// and by the stretching).
     pub fn new(
         component: &WaveComponent,
         theory: WaveTheory,
         ramp: f64,
+        stretching: Stretching,
         gravity: f64,
         depth: f64,
     ) -> Self {
+        let sea_depth = depth;
         let omega = std::f64::consts::TAU / component.period;
         let (wavenumber, depth) = wavenumber(omega, theory, gravity, depth);
         Self {
@@ -151,6 +174,8 @@ impl AiryWave {
             depth,
             inv_depth_factor: inv_depth_factor(wavenumber, depth),
             ramp,
+            stretching,
+            sea_depth,
         }
     }
 
@@ -184,9 +209,16 @@ impl AiryWave {
     }
 
     /// Water particle velocity (m/s) and acceleration (m/s²) at point `p` (m) and time
-    /// `t` (s).
+    /// `t` (s), linear theory at p as it is (no stretching, no surface).
     pub fn kinematics(&self, p: Vec2, t: f64) -> (Vec2, Vec2) {
         self.at_time(t).kinematics(p)
+    }
+
+    /// The surface elevation η above or below `p` (m) at time `t` (s), and the water
+    /// velocity (m/s) and acceleration (m/s²) at p, stretched to the surface (those of
+    /// the surface point below p when p is above the water).
+    pub fn water(&self, p: Vec2, t: f64) -> (f64, Vec2, Vec2) {
+        self.at_time(t).water(p)
     }
 }
 
@@ -202,17 +234,42 @@ pub struct WaveAtTime<'a> {
 }
 
 impl WaveAtTime<'_> {
-    /// Water particle velocity (m/s) and acceleration (m/s²) at point `p` (m).
-    pub fn kinematics(&self, p: Vec2) -> (Vec2, Vec2) {
-        let w = self.wave;
-        let k = w.wavenumber;
-        let (fx, fy) = depth_factors(k, p.y, w.depth, w.inv_depth_factor);
+    /// (sin θ, cos θ) at horizontal position `x` (m).
+    #[inline]
+    fn phase(&self, x: f64) -> (f64, f64) {
         // The table-driven sin_cos: libm's took a third of the run time here.
-        let (sin_kx, cos_kx) = crate::trig::sin_cos(k * p.x);
-        let c = cos_kx * self.cos_b + sin_kx * self.sin_b;
-        let s = sin_kx * self.cos_b - cos_kx * self.sin_b;
-        let (u, a) = airy_kinematics(w.amplitude, w.omega, (fx, fy), (s, c));
+        let (sin_kx, cos_kx) = crate::trig::sin_cos(self.wave.wavenumber * x);
+        (
+            sin_kx * self.cos_b - cos_kx * self.sin_b,
+            cos_kx * self.cos_b + sin_kx * self.sin_b,
+        )
+    }
+
+    /// Velocity and acceleration at elevation `y` (m) with phase `(s, c)`.
+    #[inline]
+    fn at_elevation(&self, y: f64, phase: (f64, f64)) -> (Vec2, Vec2) {
+        let w = self.wave;
+        let f = depth_factors(w.wavenumber, y, w.depth, w.inv_depth_factor);
+        let (u, a) = airy_kinematics(w.amplitude, w.omega, f, phase);
         (u * self.ramp, a * self.ramp + u * self.ramp_rate)
+    }
+
+    /// Water particle velocity (m/s) and acceleration (m/s²) at point `p` (m), linear
+    /// theory at p as it is.
+    pub fn kinematics(&self, p: Vec2) -> (Vec2, Vec2) {
+        self.at_elevation(p.y, self.phase(p.x))
+    }
+
+    /// The surface elevation η (m) above or below `p` (m), and the velocity (m/s) and
+    /// acceleration (m/s²) there by the wave's stretching ([`kinematics_elevation`]).
+    #[inline]
+    pub fn water(&self, p: Vec2) -> (f64, Vec2, Vec2) {
+        let w = self.wave;
+        let phase = self.phase(p.x);
+        let eta = self.ramp * w.amplitude * phase.1;
+        let y = kinematics_elevation(w.stretching, p.y, eta, w.sea_depth);
+        let (u, a) = self.at_elevation(y, phase);
+        (eta, u, a)
     }
 }
 
@@ -226,7 +283,7 @@ mod tests {
             period: 10.0,
             phase: 0.3,
         };
-        AiryWave::new(&c, theory, 0.0, 9.81, 555.0)
+        AiryWave::new(&c, theory, 0.0, Stretching::None, 9.81, 555.0)
     }
 
     #[test]
@@ -288,7 +345,7 @@ mod tests {
             period: 10.0,
             phase: 0.0,
         };
-        let w = AiryWave::new(&c, WaveTheory::Finite, 0.0, g, 20.0);
+        let w = AiryWave::new(&c, WaveTheory::Finite, 0.0, Stretching::None, g, 20.0);
         let (u, _) = w.kinematics(Vec2::new(3.0, -20.0), 0.7);
         assert!(u.y.abs() < 1e-12);
     }

@@ -9,10 +9,16 @@ pub fn strain(length: f64, unstretched: f64) -> f64 {
     (length - unstretched) / unstretched
 }
 
-/// External hydrostatic pressure p_e = −ρ_w g y (Pa) at elevation `y` (m, ≤ 0 in the
-/// water), water density `density` (kg/m³), gravity `gravity` (m/s²).
+/// External hydrostatic pressure p_e = −ρ_w g y (Pa) at elevation `y` (m) below the
+/// mean water level, 0 (atmospheric, gauge) above it; water density `density` (kg/m³),
+/// gravity `gravity` (m/s²). The waves' dynamic pressure acts through the Froude–Krylov
+/// force instead (docs/model.md, "Free surface").
 pub fn external_pressure(density: f64, gravity: f64, y: f64) -> f64 {
-    -density * gravity * y
+    if y > 0.0 {
+        0.0
+    } else {
+        -density * gravity * y
+    }
 }
 
 /// The pressure and momentum terms of an element, which turn wall tension into

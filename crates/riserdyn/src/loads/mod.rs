@@ -5,6 +5,7 @@ pub mod axial;
 pub mod bending;
 pub mod contents;
 pub mod damping;
+pub mod free_surface;
 pub mod morison;
 pub mod seabed;
 pub mod weight;

@@ -1,4 +1,4 @@
-//! Submerged weight (paper eq. 12).
+//! Weight and buoyancy (paper eq. 12).
 
 /// Submerged weight per unit length of the empty pipe, N/m (positive downwards):
 /// (m_s − ρ_w A_e) g, with structural mass per length `mass_per_length` (kg/m), water
@@ -11,6 +11,14 @@ pub fn submerged_weight_per_length(
     gravity: f64,
 ) -> f64 {
     (mass_per_length - water_density * outer_area) * gravity
+}
+
+/// Buoyancy per unit length of pipe under water, N/m (positive upwards): ρ_w g A_e,
+/// the weight of the water the outer volume displaces (Archimedes; eq. 12's second
+/// term). A half element cut by the surface has it on its wet part only, the in-air
+/// weight m_s g everywhere.
+pub fn buoyancy_per_length(water_density: f64, outer_area: f64, gravity: f64) -> f64 {
+    water_density * outer_area * gravity
 }
 
 #[cfg(test)]

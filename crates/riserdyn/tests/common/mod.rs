@@ -42,6 +42,7 @@ pub fn paper_case() -> Case {
             theory: WaveTheory::Deep,
             ramp: 0.0,
             elevation_x: None,
+            stretching: Stretching::None,
         }),
         current: None,
         seabed: None,
