@@ -1,11 +1,14 @@
 """Cost of an irregular sea against a regular wave, as a ratio measured in one run.
 
     python bench/irregular_speed.py [--repeat 3] [--duration 10800] [--components 200]
+                                    [--stretching wheeler]
 
 The paper's empty riser (validation/cases/wave_free, 80 elements), the implicit
 integrator at its default step, output every 1 s, for `--duration` s (3 h by default):
 once in the paper's regular wave (H 6 m, T 10 s) and once in a JONSWAP sea (Hs 6 m,
-Tp 10 s, `--components` components). Prints, for each, the CPU time of the whole
+Tp 10 s, `--components` components), both with the kinematics stretched to the surface
+by `--stretching` (default "wheeler", the key's default; the case file's is "none", as
+MoorDyn is fed). Prints, for each, the CPU time of the whole
 `riserdyn run` (best of --repeat), the steps, force evaluations and Newton iterations,
 and the ratio of the costs per simulated second (the issue's target: at most 2).
 """
@@ -36,10 +39,11 @@ def main() -> None:
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--duration", type=float, default=10800.0)
     p.add_argument("--components", type=int, default=200)
+    p.add_argument("--stretching", default="wheeler", choices=["wheeler", "vertical", "none"])
     a = p.parse_args()
     work = Path(tempfile.mkdtemp(prefix="riserdyn-irregular-bench-"))
     common = ["simulation.integrator=generalized-alpha", f"simulation.duration={a.duration}",
-              "simulation.output_interval=1"]
+              "simulation.output_interval=1", f"waves.stretching={a.stretching}"]
     seas = {
         "regular": [],
         "jonswap": ["waves.kind=jonswap", "waves.significant_height=6", "waves.peak_period=10",

@@ -7,6 +7,7 @@ mod common;
 use common::paper_case;
 use riserdyn::assembly::{RiserSystem, Workspace};
 use riserdyn::model::*;
+use riserdyn::output::MemoryRecorder;
 use riserdyn::statics::{solve_statics, static_case, StaticsOptions};
 use riserdyn::{Simulation, Vec2};
 
@@ -145,4 +146,69 @@ fn statics_with_the_top_above_the_water_is_the_two_weight_elastic_catenary() {
         r.axial_stiffness,
     );
     assert!(v_top - v_submerged > 2e3, "{v_top} vs {v_submerged}");
+}
+
+/// Runs `case` and returns its recorder.
+fn run(case: &Case) -> MemoryRecorder {
+    let sim = Simulation::new(case).unwrap();
+    let mut rec = MemoryRecorder::default();
+    sim.run(&mut rec).unwrap();
+    rec
+}
+
+#[test]
+fn the_top_driven_through_the_surface_carries_the_weight_of_its_dry_length() {
+    // The paper's riser, still water, its top pin heaving ±4 m about the mean water
+    // level over 60 s (slow against its lowest modes, ~0.1 Hz and up); and the same
+    // riser and motion 100 m deeper, always submerged. With ν = 0.5 the effective
+    // tension does not see the depth, so the two differ only by the top's dry length
+    // l_dry, which weighs ρ_w g A_e more per metre out of the water: at each instant
+    // the top pin carries ρ_w g A_e l_dry more (a load at the top end of a line goes to
+    // its top pin), and over a cycle the mean tension changes by the mean of it.
+    let mut piercing = paper_case();
+    piercing.waves = None;
+    piercing.ends.top.y = 0.0;
+    piercing.ends.top_motion = Some(HarmonicMotion {
+        amplitude: Vec2::new(0.0, 4.0),
+        period: 60.0,
+        phase: 0.0,
+        ramp: 60.0,
+    });
+    piercing.simulation.duration = 240.0;
+    piercing.simulation.output_interval = 0.5;
+    piercing.sea.depth = 800.0;
+    let mut deep = piercing.clone();
+    deep.ends.top.y -= 100.0;
+    deep.ends.bottom.y -= 100.0;
+    let (a, b) = (run(&piercing), run(&deep));
+    let r = &piercing.riser;
+    let b_per_metre = piercing.sea.density * r.outer_area() * piercing.sea.gravity;
+    let n = r.element_count();
+    let l0 = r.length / n as f64;
+    // The last cycle, 180-240 s.
+    let (mut extra, mut dry_weight, mut worst, mut largest) = (0.0, 0.0, 0.0_f64, 0.0_f64);
+    let cycle: Vec<usize> = (0..a.time.len()).filter(|&k| a.time[k] >= 180.0).collect();
+    for &k in &cycle {
+        // The unstretched length of the top element above the water, from its ends'
+        // elevations (a straight element).
+        let (top, below) = (a.positions[k][n].y, a.positions[k][n - 1].y);
+        let l_dry = l0 * (top.max(0.0) / (top - below));
+        let expected = b_per_metre * l_dry;
+        let got = a.top_reaction[k].y - b.top_reaction[k].y;
+        extra += got;
+        dry_weight += expected;
+        worst = worst.max((got - expected).abs());
+        largest = largest.max(expected);
+    }
+    let count = cycle.len() as f64;
+    let (extra, dry_weight) = (extra / count, dry_weight / count);
+    eprintln!(
+        "mean extra top reaction {extra:.1} N, mean dry weight {dry_weight:.1} N; largest \
+         instantaneous difference {worst:.1} N against the largest dry weight {largest:.1} N"
+    );
+    assert!(
+        (extra / dry_weight - 1.0).abs() < 0.01,
+        "{extra} vs {dry_weight}"
+    );
+    assert!(worst < 0.01 * largest, "{worst} vs {largest}");
 }

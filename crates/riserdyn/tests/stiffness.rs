@@ -63,8 +63,17 @@ fn bumped(v: &[Vec2], node: usize, axis: usize, d: f64) -> Vec<Vec2> {
 
 #[test]
 fn analytic_tangent_matches_finite_differences() {
-    for (nu, seabed, contents) in [(0.5, false, false), (0.0, false, true), (0.3, true, true)] {
-        let c = case(nu, seabed, contents);
+    // The last: the top pin 60 m above the water, so that the surface cuts a free
+    // node's half element (the waterplane stiffness) and the top element's midpoint
+    // is in air (no pressure term there).
+    for (nu, seabed, contents, top) in [
+        (0.5, false, false, -5.0),
+        (0.0, false, true, -5.0),
+        (0.3, true, true, -5.0),
+        (0.3, false, false, 60.0),
+    ] {
+        let mut c = case(nu, seabed, contents);
+        c.ends.top.y = top;
         let sim = Simulation::new(&c).unwrap();
         let system = sim.system();
         // A perturbed shape, so that every term (bending, penetration) is active.
@@ -85,7 +94,7 @@ fn analytic_tangent_matches_finite_differences() {
         let omitted = system.flow().map_or(0.0, |f| {
             (1.0 - 2.0 * nu) * f.mean_density() * 9.81 * f.head_loss() * c.riser.inner_area()
         });
-        eprintln!("nu {nu} seabed {seabed} contents {contents}: worst {worst:.3e} N/m against {size:.3e}, omitted term {omitted:.3e}");
+        eprintln!("nu {nu} seabed {seabed} contents {contents} top {top}: worst {worst:.3e} N/m against {size:.3e}, omitted term {omitted:.3e}");
         assert!(
             worst < 1e-6 * size + omitted,
             "nu {nu} seabed {seabed}: worst {worst} against {size}"

@@ -99,6 +99,8 @@ pub struct IrregularWave {
     stretching: Stretching,
     /// Water depth d of the stretching, m.
     sea_depth: f64,
+    /// Σ a_i, the largest |η| can be, m.
+    amplitude_sum: f64,
     /// Per component, kⁿ ω^q at index 3q + n (n, q = 0, 1, 2): the real weights of the
     /// n-th space and q-th time derivative.
     weights: Vec<[f64; 9]>,
@@ -212,6 +214,7 @@ impl IrregularWave {
             })
             .collect();
         let k_max = components.iter().map(|c| c.k).fold(0.0, f64::max);
+        let amplitude_sum = components.iter().map(|c| c.amplitude).sum();
         let omega_max = components.iter().map(|c| c.omega).fold(0.0, f64::max);
         Self {
             components,
@@ -234,6 +237,7 @@ impl IrregularWave {
             },
             stretching,
             sea_depth,
+            amplitude_sum,
             weights,
         }
     }
@@ -321,6 +325,12 @@ impl IrregularWave {
     /// (m) whose indices `nodes` gives, and their water velocity (m/s) and acceleration
     /// (m/s²) stretched to the surface (into `out[i]`), at time `t` (s), by the fast
     /// evaluation of the module doc with the per-node state in `cache`.
+    ///
+    /// Without Wheeler stretching, the elevation matters only near the surface: a node
+    /// deeper than the largest possible trough, Σ a_i, with both neighbours as deep, is
+    /// under water and its kinematics do not depend on η, and so are its half elements
+    /// (the cut of a half element uses the heights of both its nodes). Its elevation is
+    /// not evaluated and set to 0.
     pub fn node_kinematics(
         &self,
         t: f64,
@@ -337,20 +347,33 @@ impl IrregularWave {
         let (r, dr, _) = ramp_factor(t, self.ramp);
         let velocity = GridTime::new(t, self.interval);
         let elevation = GridTime::new(t, self.surface_interval);
+        let trough = -r * self.amplitude_sum;
+        let near_surface = |i: usize| {
+            // A NaN elevation (a diverged state) counts as near the surface.
+            let above = |k: usize| pos.get(k).is_some_and(|p| p.y >= trough || p.y.is_nan());
+            self.stretching == Stretching::Wheeler
+                || above(i)
+                || above(i + 1)
+                || (i > 0 && above(i - 1))
+        };
         for i in nodes {
             let p = pos[i];
             let cx = (p.x / self.cell).floor() as i64;
-            let node = &mut cache.surface[i];
-            self.prepare(
-                node,
-                &mut cache.surface_phasors,
-                (cx, 0),
-                elevation.grid,
-                Field::Elevation,
-            );
-            let eta = r * node
-                .interpolate(&elevation, 0, C(p.x - node.origin.x, 0.0))
-                .0;
+            let eta = if near_surface(i) {
+                let node = &mut cache.surface[i];
+                self.prepare(
+                    node,
+                    &mut cache.surface_phasors,
+                    (cx, 0),
+                    elevation.grid,
+                    Field::Elevation,
+                );
+                r * node
+                    .interpolate(&elevation, 0, C(p.x - node.origin.x, 0.0))
+                    .0
+            } else {
+                0.0
+            };
             surface[i] = eta;
             let p = Vec2::new(
                 p.x,
