@@ -332,13 +332,8 @@ fn odd_but_possible_input_is_warned_of() {
     for (sets, warning) in [
         // The default case itself: the paper's free-hanging riser dips below 555 m.
         (&[][..], "hangs 28.5 m below the sea floor"),
-        (
-            &[
-                "ends.top_motion.amplitude=[0, 6]",
-                "ends.top_motion.period=10",
-            ],
-            "out of the water",
-        ),
+        // The default case keeps the paper's unstretched kinematics.
+        (&["ends.top=[1200, 2]"], "linear theory extrapolated"),
         (&["waves.height=30"], "above the breaking height"),
         (
             &["simulation.time_step=0.5"],

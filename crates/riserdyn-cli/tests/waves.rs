@@ -1,5 +1,6 @@
 //! Irregular seas through the real binary: bad input refused with key, value and line;
-//! an unusual gamma runs only when forced; a seed gives the same bytes every time.
+//! an unusual gamma runs only when forced; a seed gives the same bytes every time; a
+//! top pin above the water runs.
 
 mod common;
 
@@ -87,6 +88,15 @@ fn bad_irregular_seas_are_refused_with_key_value_and_line() {
             "height",
             &["waves.height = 6", "applies only to kind = \"regular\""],
         ),
+        (
+            "height = 6.0\nperiod = 10.0\nstretching = \"extrapolated\"\n",
+            "stretching",
+            &[
+                "waves.stretching",
+                "extrapolated",
+                "one of \"wheeler\", \"vertical\", \"none\"",
+            ],
+        ),
     ] {
         let text = case_with_waves(dir.path(), waves);
         let o = riserdyn(dir.path(), &["run", "case.toml", "--out", "r", "--quiet"]);
@@ -167,4 +177,29 @@ fn a_seed_gives_the_same_sea_and_its_elevation_is_written() {
     // The default gamma of DNV-RP-C205 for Tp / sqrt(Hs) = 4.08.
     let gamma = waves["gamma"].as_f64().unwrap();
     assert!((gamma - (5.75 - 1.15 * 10.0 / 6.0_f64.sqrt()).exp()).abs() < 1e-12);
+}
+
+#[test]
+fn a_top_pin_above_the_water_runs_in_a_stretched_wave() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = case_with_waves(
+        dir.path(),
+        "height = 6.0\nperiod = 10.0\nramp = 10.0\nstretching = \"wheeler\"\n",
+    )
+    .replace("top = [1200.0, -5.0]", "top = [1200.0, 5.0]");
+    std::fs::write(dir.path().join("case.toml"), text).unwrap();
+    let o = riserdyn(dir.path(), &["run", "case.toml", "--out", "r", "--quiet"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(dir.path().join("r/timeseries.csv")).unwrap();
+    let last: Vec<f64> = csv
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!(
+        last.iter().all(|v| v.is_finite()) && last[1] > 4e5,
+        "{last:?}"
+    );
 }

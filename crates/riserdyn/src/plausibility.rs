@@ -1,6 +1,6 @@
 //! Checks that cross keys: what is refused because it contradicts itself (a seabed
 //! below the sea floor, a wave no sea can carry), and what is allowed but worth a
-//! warning (a breaking wave, a pin that leaves the water, a coarse implicit step).
+//! warning (a breaking wave, a pin below the sea floor, a coarse implicit step).
 //! Single keys are held to their physical ranges by [`Case::validate`] and
 //! [`crate::model::RANGES`].
 
@@ -131,15 +131,6 @@ pub fn warnings(case: &Case) -> Vec<String> {
         ("ends.top_motion", case.ends.top, &case.ends.top_motion),
     ] {
         let Some(m) = motion else { continue };
-        let highest = mean.y + m.amplitude.y.abs();
-        if highest >= 0.0 {
-            out.push(format!(
-                "{key}.amplitude = [{}, {}] m lifts the pin to y = {highest} m, out of the \
-                 water: the model treats the whole riser as submerged (buoyancy, added mass \
-                 and drag as if under water)",
-                m.amplitude.x, m.amplitude.y
-            ));
-        }
         let lowest = mean.y - m.amplitude.y.abs();
         let floor = case.seabed.as_ref().map_or(sea.depth, |b| b.depth);
         if -lowest > floor * (1.0 + 1e-9) {

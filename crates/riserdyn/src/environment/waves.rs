@@ -351,6 +351,53 @@ mod tests {
     }
 
     #[test]
+    fn stretching_maps_the_water_column_onto_the_linear_one() {
+        let d = 555.0;
+        for eta in [-2.5, 0.0, 3.0] {
+            // Wheeler: the surface to y' = 0, the sea floor to itself, linear between.
+            let wheeler = |y| kinematics_elevation(Stretching::Wheeler, y, eta, d);
+            assert!(wheeler(eta).abs() < 1e-12 && (wheeler(-d) + d).abs() < 1e-12);
+            assert!((wheeler(0.5 * (eta - d)) + 0.5 * d).abs() < 1e-9);
+            // Vertical: unchanged below the mean level, y = 0 above it.
+            let vertical = |y| kinematics_elevation(Stretching::Vertical, y, eta, d);
+            assert_eq!(vertical(-7.0), -7.0);
+            assert_eq!(vertical(eta), eta.min(0.0));
+            // Above the surface, every method takes the surface point below.
+            for m in [Stretching::Wheeler, Stretching::Vertical, Stretching::None] {
+                assert_eq!(
+                    kinematics_elevation(m, eta + 4.0, eta, d),
+                    kinematics_elevation(m, eta, eta, d)
+                );
+            }
+        }
+        assert!(kinematics_elevation(Stretching::Wheeler, f64::NAN, 1.0, d).is_nan());
+    }
+
+    #[test]
+    fn wheeler_kinematics_at_the_crest_are_the_linear_ones_at_the_mean_level() {
+        let c = WaveComponent {
+            amplitude: 3.0,
+            period: 10.0,
+            phase: 0.0,
+        };
+        let wheeler = AiryWave::new(&c, WaveTheory::Deep, 0.0, Stretching::Wheeler, 9.81, 555.0);
+        let linear = AiryWave::new(&c, WaveTheory::Deep, 0.0, Stretching::None, 9.81, 555.0);
+        // Under the crest (x = 0, t = 0): η = 3 m.
+        let (eta, u, _) = wheeler.water(Vec2::new(0.0, 3.0), 0.0);
+        assert!((eta - 3.0).abs() < 1e-12);
+        let (u0, _) = linear.kinematics(Vec2::new(0.0, 0.0), 0.0);
+        assert!((u - u0).norm() < 1e-12, "{u:?} vs {u0:?}");
+        // Unstretched, the crest's velocity is the extrapolated e^{k η} times larger.
+        let (_, u_none, _) = linear.water(Vec2::new(0.0, 3.0), 0.0);
+        let k = wheeler.wavenumber();
+        assert!((u_none.x / u0.x - (k * 3.0).exp()).abs() < 1e-12);
+        // Continuous through the surface, and constant above it.
+        let below = wheeler.water(Vec2::new(0.0, 3.0 - 1e-9), 0.0).1;
+        let above = wheeler.water(Vec2::new(0.0, 5.0), 0.0).1;
+        assert!((below - u).norm() < 1e-8 && above == u);
+    }
+
+    #[test]
     fn ramp_is_smooth() {
         assert_eq!(ramp_factor(0.0, 10.0).0, 0.0);
         assert_eq!(ramp_factor(10.0, 10.0).0, 1.0);
