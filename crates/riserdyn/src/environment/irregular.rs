@@ -155,6 +155,11 @@ struct NodeWave {
     origin: Vec2,
     /// Per kept component, a ω inv e^{−ikz₀} and a ω inv e^{−2kd} e^{ikz₀}.
     factors: Vec<(C, C)>,
+    /// The lattice column of `phase` (None: not computed).
+    column: Option<i64>,
+    /// Per component, (sin k x₀, cos k x₀): kept while the node moves up and down its
+    /// column, as Wheeler stretching makes it.
+    phase: Vec<(f64, f64)>,
     /// Grid index m of `sums[0]` (`sums[1]` is at m + 1); None: not computed.
     grid: Option<i64>,
     sums: [Sums; 2],
@@ -170,6 +175,8 @@ pub struct WaveCache {
     /// The surface elevation's states of the nodes, and its phasors.
     surface: Vec<NodeWave>,
     surface_phasors: Vec<(i64, Vec<C>)>,
+    /// Per lattice row, each component's e^{k y₀}, computed at the row's first use.
+    rows: std::collections::HashMap<i64, Vec<f64>>,
 }
 
 /// How many grid times' phasors are kept.
@@ -363,6 +370,9 @@ impl IrregularWave {
             let cx = (p.x / self.cell).floor() as i64;
             let eta = if near_surface(i) {
                 let node = &mut cache.surface[i];
+                if node.cell != Some((cx, 0)) {
+                    self.place(node, (cx, 0), None);
+                }
                 self.prepare(
                     node,
                     &mut cache.surface_phasors,
@@ -383,6 +393,13 @@ impl IrregularWave {
             );
             let cell = (cx, (p.y / self.cell).floor() as i64);
             let node = &mut cache.nodes[i];
+            if node.cell != Some(cell) {
+                let row = cache.rows.entry(cell.1).or_insert_with(|| {
+                    let y = (cell.1 as f64 + 0.5) * self.cell;
+                    self.components.iter().map(|c| (c.k * y).exp()).collect()
+                });
+                self.place(node, cell, Some(row));
+            }
             self.prepare(
                 node,
                 &mut cache.phasors,
@@ -402,8 +419,58 @@ impl IrregularWave {
         }
     }
 
-    /// Brings `node` to lattice cell `cell` and grid times m = `grid`, `grid` + 1 of
-    /// `field`.
+    /// Moves `node`'s reference point to lattice cell `cell`: the velocity's, with `row`
+    /// the row's e^{k y₀} per component, or (None) the elevation's, at y = 0. The
+    /// spatial factors are those of the module doc, the same whatever the cell before.
+    fn place(&self, node: &mut NodeWave, cell: (i64, i64), row: Option<&[f64]>) {
+        node.cell = Some(cell);
+        node.origin = Vec2::new(
+            (cell.0 as f64 + 0.5) * self.cell,
+            row.map_or(0.0, |_| (cell.1 as f64 + 0.5) * self.cell),
+        );
+        let x = node.origin.x;
+        if node.column != Some(cell.0) {
+            node.column = Some(cell.0);
+            node.phase.clear();
+            node.phase
+                .extend(self.components.iter().map(|c| sin_cos(c.k * x)));
+        }
+        node.factors.clear();
+        node.grid = None;
+        let Some(row) = row else {
+            node.factors.extend(
+                self.components
+                    .iter()
+                    .zip(&node.phase)
+                    .map(|(c, &(s, co))| (C(co, -s).scale(c.amplitude), C::default())),
+            );
+            return;
+        };
+        for ((c, &(s, co)), &e_up) in self.components.iter().zip(&node.phase).zip(row) {
+            // The horizontal depth factor (e^{ky} + e^{−k(y+2d)}) / (1 − e^{−2kd}) from
+            // the one exponential e^{ky}; e^{ky} in deep water, where the reflected
+            // term is 0 (and e^{ky} may underflow to 0: no division then).
+            let fx = if c.reflected > 0.0 {
+                (e_up + c.reflected / e_up) * c.inv_depth
+            } else {
+                e_up
+            };
+            if fx < NEGLIGIBLE_DECAY {
+                break; // by increasing k the factors only decrease below the surface
+            }
+            let aw = c.amplitude * c.omega * c.inv_depth;
+            let direct = C(co, -s).scale(aw * e_up);
+            let reflected = if c.reflected > 0.0 {
+                C(co, s).scale(aw * c.reflected / e_up)
+            } else {
+                C::default()
+            };
+            node.factors.push((direct, reflected));
+        }
+    }
+
+    /// Brings `node`, placed at lattice cell `cell` ([`Self::place`]), to grid times
+    /// m = `grid`, `grid` + 1 of `field`.
     fn prepare(
         &self,
         node: &mut NodeWave,
@@ -412,47 +479,7 @@ impl IrregularWave {
         grid: i64,
         field: Field,
     ) {
-        if node.cell != Some(cell) {
-            node.cell = Some(cell);
-            node.origin = Vec2::new(
-                (cell.0 as f64 + 0.5) * self.cell,
-                match field {
-                    Field::Velocity => (cell.1 as f64 + 0.5) * self.cell,
-                    Field::Elevation => 0.0,
-                },
-            );
-            let z = node.origin;
-            node.factors.clear();
-            for c in &self.components {
-                let (s, co) = sin_cos(c.k * z.x);
-                if field == Field::Elevation {
-                    node.factors
-                        .push((C(co, -s).scale(c.amplitude), C::default()));
-                    continue;
-                }
-                // The horizontal depth factor (e^{ky} + e^{−k(y+2d)}) / (1 − e^{−2kd}) from
-                // the one exponential e^{ky}; e^{ky} in deep water, where the reflected
-                // term is 0 (and e^{ky} may underflow to 0: no division then).
-                let e_up = (c.k * z.y).exp();
-                let fx = if c.reflected > 0.0 {
-                    (e_up + c.reflected / e_up) * c.inv_depth
-                } else {
-                    e_up
-                };
-                if fx < NEGLIGIBLE_DECAY {
-                    break; // by increasing k the factors only decrease below the surface
-                }
-                let aw = c.amplitude * c.omega * c.inv_depth;
-                let direct = C(co, -s).scale(aw * e_up);
-                let reflected = if c.reflected > 0.0 {
-                    C(co, s).scale(aw * c.reflected / e_up)
-                } else {
-                    C::default()
-                };
-                node.factors.push((direct, reflected));
-            }
-            node.grid = None;
-        }
+        debug_assert_eq!(node.cell, Some(cell));
         match node.grid {
             Some(g) if g == grid => {}
             Some(g) if g + 1 == grid => {
