@@ -160,10 +160,11 @@ pub struct RiserSystem {
     contents_mass_min: f64,
     /// Submerged weight of the empty pipe per unit length, N/m.
     weight_per_length: f64,
-    /// Weight in air of the empty pipe per unit length, N/m.
-    weight_in_air_per_length: f64,
     /// Buoyancy per unit length under water, N/m.
     buoyancy_per_length: f64,
+    /// The share (0 to 1) of its buoyancy that pipe out of the water loses: 1, but for
+    /// the continuation of statics ([`Self::set_dry_weight_factor`]).
+    dry_weight_factor: f64,
 }
 
 /// Scratch buffers and results of one force evaluation; sized once, reused every call.
@@ -278,12 +279,12 @@ impl RiserSystem {
                 r.outer_area(),
                 case.sea.gravity,
             ),
-            weight_in_air_per_length: r.mass_per_length * case.sea.gravity,
             buoyancy_per_length: buoyancy_per_length(
                 case.sea.density,
                 r.outer_area(),
                 case.sea.gravity,
             ),
+            dry_weight_factor: 1.0,
         }
     }
 
@@ -334,9 +335,25 @@ impl RiserSystem {
             })
     }
 
-    /// Buoyancy per unit length of pipe under water, ρ_w g A_e, N/m.
-    pub fn buoyancy_per_length(&self) -> f64 {
-        self.buoyancy_per_length
+    /// Buoyancy per unit length of pipe under water, ρ_w g A_e, N/m, times
+    /// [`Self::dry_weight_factor`]: what a metre of pipe leaving the water adds to its
+    /// weight.
+    pub fn buoyancy_lost_per_dry_length(&self) -> f64 {
+        self.dry_weight_factor * self.buoyancy_per_length
+    }
+
+    /// The share λ (0 to 1) of its buoyancy that pipe out of the water loses: 1 (the
+    /// weight in air m_s g above the surface) unless set otherwise.
+    pub fn dry_weight_factor(&self) -> f64 {
+        self.dry_weight_factor
+    }
+
+    /// Sets λ of [`Self::dry_weight_factor`]: the pipe above the surface then weighs
+    /// (m_s − (1 − λ) ρ_w A_e) g per metre, the submerged weight at λ = 0. Statics
+    /// steps λ from 0 to 1 when the start shape, a catenary of the submerged weight,
+    /// is partly out of the water (a continuation; [`crate::statics`]).
+    pub fn set_dry_weight_factor(&mut self, factor: f64) {
+        self.dry_weight_factor = factor;
     }
 
     /// The fraction (0 to 1) under the surface of node `i`'s half of element `j`
@@ -564,7 +581,10 @@ impl RiserSystem {
                     } else {
                         0.0
                     });
-                self.weight_in_air_per_length * tributary[i] - self.buoyancy_per_length * wet_length
+                // The submerged weight, and what the dry length adds: m_s g − ρ_w g A_e
+                // per metre of wet length, m_s g per metre of dry length (λ = 1).
+                self.weight_per_length * tributary[i]
+                    + self.buoyancy_lost_per_dry_length() * (tributary[i] - wet_length)
             };
             let mut f = Vec2::new(0.0, -weight);
             let m = node_mass[i];

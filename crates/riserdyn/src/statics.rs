@@ -114,25 +114,66 @@ pub fn rounding_residual(system: &RiserSystem, pos: &[Vec2], axial_stiffness: f6
 
 /// Solves for the static equilibrium of `case` (see [`static_case`]) from the node
 /// positions `start` (m; the pins stay where `start` has them).
+///
+/// A start partly above the water (a pin or nodes at y > 0), normally the catenary of
+/// the submerged weight, is solved by continuation: first with the pipe out of the
+/// water as heavy as under it, then with the weight it gains there
+/// ([`RiserSystem::set_dry_weight_factor`]) stepped up to all of it, a quarter at a
+/// time (halved where a step fails to converge). Newton's method from the submerged
+/// shape straight to the one with the dry part's weight in air creeps: the cable's
+/// axial stiffness is thousands of times its geometric stiffness, and the shape must
+/// change. The iterations and step cuts are summed over the stages.
 pub fn solve_statics(
     case: &Case,
     start: &[Vec2],
     options: StaticsOptions,
 ) -> Result<StaticSolution, StaticsError> {
     let case = static_case(case);
-    let system = RiserSystem::new(&case, start);
+    let mut system = RiserSystem::new(&case, start);
+    let tolerance = options.tolerance.max(rounding_residual(
+        &system,
+        start,
+        case.riser.axial_stiffness,
+    ));
+    if start.iter().all(|p| p.y <= 0.0) {
+        return newton(&system, start, options, tolerance);
+    }
+    system.set_dry_weight_factor(0.0);
+    let mut solution = newton(&system, start, options, tolerance)?;
+    let (mut factor, mut increment) = (0.0_f64, 0.25_f64);
+    while factor < 1.0 {
+        let next = (factor + increment).min(1.0);
+        system.set_dry_weight_factor(next);
+        match newton(&system, &solution.positions, options, tolerance) {
+            Ok(s) => {
+                solution = StaticSolution {
+                    iterations: solution.iterations + s.iterations,
+                    step_cuts: solution.step_cuts + s.step_cuts,
+                    ..s
+                };
+                factor = next;
+            }
+            Err(e) if increment <= 1.0 / 64.0 => return Err(e),
+            Err(_) => increment *= 0.5,
+        }
+    }
+    Ok(solution)
+}
+
+/// Newton–Raphson on `system`'s static equilibrium from `start` to `tolerance` (N).
+fn newton(
+    system: &RiserSystem,
+    start: &[Vec2],
+    options: StaticsOptions,
+    tolerance: f64,
+) -> Result<StaticSolution, StaticsError> {
     let n = system.elements();
     // Per free node, a quarter of its shorter element: the largest move of a step.
     let l0 = system.unstretched();
     let move_limit: Vec<f64> = (1..n).map(|i| 0.25 * l0[i - 1].min(l0[i])).collect();
     let mut ws = Workspace::new(n);
     let mut pos = start.to_vec();
-    let tolerance = options.tolerance.max(rounding_residual(
-        &system,
-        start,
-        case.riser.axial_stiffness,
-    ));
-    let (mut f, mut worst, mut node) = residual(&system, &pos, &mut ws);
+    let (mut f, mut worst, mut node) = residual(system, &pos, &mut ws);
     let mut step_cuts = 0;
     let mut iterations = 0;
     for iteration in 0..options.max_iterations {
@@ -146,7 +187,7 @@ pub fn solve_statics(
             });
         }
         // K Δ = F: the band LU of the free nodes' tangent stiffness.
-        let Ok(lu) = free_tangent_stiffness(&system, &pos, 0.0).factorize() else {
+        let Ok(lu) = free_tangent_stiffness(system, &pos, 0.0).factorize() else {
             // A singular tangent (a slack riser with no bending stiffness): no step.
             break;
         };
@@ -169,7 +210,7 @@ pub fn solve_statics(
             for i in 1..n {
                 trial[i] += Vec2::new(step[2 * (i - 1)], step[2 * (i - 1) + 1]) * alpha;
             }
-            let (ft, wt, nt) = residual(&system, &trial, &mut ws);
+            let (ft, wt, nt) = residual(system, &trial, &mut ws);
             if norm2(&ft) < (1.0 - 1e-4 * alpha) * f_norm || alpha < 1.0 / 64.0 {
                 (pos, f, worst, node) = (trial, ft, wt, nt);
                 break;

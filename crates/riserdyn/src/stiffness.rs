@@ -197,7 +197,7 @@ pub fn add_tangent(
     if kw != 0.0 {
         // F_y,i = b (l_j / 2) f(h_i, (h_i + h_k) / 2) for node i's half of element j
         // (other node k), h = y − η: −∂F_y,i/∂y_i and −∂F_y,i/∂y_k.
-        let b = system.buoyancy_per_length();
+        let b = system.buoyancy_lost_per_dry_length();
         for (j, l) in l0.iter().enumerate() {
             for (i, k) in [(j, j + 1), (j + 1, j)] {
                 let (h_i, h_k) = (pos[i].y - ws.surface[i], pos[k].y - ws.surface[k]);

@@ -212,3 +212,57 @@ fn the_top_driven_through_the_surface_carries_the_weight_of_its_dry_length() {
     );
     assert!(worst < 0.01 * largest, "{worst} vs {largest}");
 }
+
+#[test]
+fn a_line_between_pins_above_the_water_sagging_into_it_finds_its_equilibrium() {
+    // 320 m between pins 10 and 20 m up, 300 m apart: it sags 33 m into the water.
+    // From the catenary of the submerged weight, statics steps up the dry part's weight
+    // (a continuation); at the end the pins carry the whole weight: in air above the
+    // surface, submerged below it.
+    let mut case = paper_case();
+    case.waves = None;
+    case.ends.bottom = Vec2::new(0.0, 10.0);
+    case.ends.top = Vec2::new(300.0, 20.0);
+    case.riser.length = 320.0;
+    let sim = Simulation::new(&case).unwrap();
+    let s = solve_statics(&case, sim.initial_positions(), StaticsOptions::default()).unwrap();
+    let p = &s.positions;
+    let n = case.riser.element_count();
+    let c = static_case(&case);
+    let system = RiserSystem::new(&c, p);
+    let mut ws = Workspace::new(n);
+    system.evaluate(0.0, p, &vec![Vec2::ZERO; n + 1], &mut ws);
+    let lowest = p.iter().map(|q| q.y).fold(f64::INFINITY, f64::min);
+    // The wet unstretched length, element by element, cut where the straight element
+    // meets y = 0.
+    let l0 = case.riser.length / n as f64;
+    let wet: f64 = p
+        .windows(2)
+        .map(|e| {
+            let (a, b) = (e[0].y, e[1].y);
+            if a <= 0.0 && b <= 0.0 {
+                l0
+            } else if a >= 0.0 && b >= 0.0 {
+                0.0
+            } else {
+                l0 * (-a.min(b)) / (a - b).abs()
+            }
+        })
+        .sum();
+    let r = &case.riser;
+    let g = case.sea.gravity;
+    let weight = r.mass_per_length * g * r.length - case.sea.density * r.outer_area() * g * wet;
+    // The pins' reactions are minus the loads on the end nodes.
+    let carried = -(ws.force[0].y + ws.force[n].y);
+    eprintln!(
+        "lowest {lowest:.2} m, wet {wet:.1} m; pins carry {carried:.1} N of {weight:.1} N \
+         ({} iterations, {} step cuts)",
+        s.iterations, s.step_cuts
+    );
+    assert!(lowest < -20.0 && wet > 200.0 && wet < 300.0);
+    assert!(
+        (carried / weight - 1.0).abs() < 1e-6,
+        "{carried} vs {weight}"
+    );
+    assert!((ws.force[0].x + ws.force[n].x).abs() < 1e-3);
+}
