@@ -49,6 +49,23 @@ pub fn format_f64(out: &mut String, x: f64) {
     }
 }
 
+/// The values of one row, in the order of [`COLUMNS`] (the sample must have at least
+/// one element).
+pub fn row(s: &Sample<'_>) -> [f64; 10] {
+    [
+        s.time,
+        s.top_tension_effective(),
+        s.bottom_tension_effective(),
+        s.top_tension_wall(),
+        s.bottom_tension_wall(),
+        s.top_reaction.x,
+        s.top_reaction.y,
+        s.bottom_reaction.x,
+        s.bottom_reaction.y,
+        s.wave_elevation,
+    ]
+}
+
 /// Writes `timeseries.csv` row by row, atomically (see [`AtomicFile`]).
 #[derive(Debug)]
 pub struct TimeSeriesCsv {
@@ -92,18 +109,7 @@ impl TimeSeriesCsv {
                 ),
             ));
         }
-        let values = [
-            s.time,
-            s.top_tension_effective(),
-            s.bottom_tension_effective(),
-            s.top_tension_wall(),
-            s.bottom_tension_wall(),
-            s.top_reaction.x,
-            s.top_reaction.y,
-            s.bottom_reaction.x,
-            s.bottom_reaction.y,
-            s.wave_elevation,
-        ];
+        let values = row(s);
         self.line.clear();
         for (i, v) in values.into_iter().enumerate() {
             if i > 0 {

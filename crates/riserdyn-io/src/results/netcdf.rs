@@ -74,14 +74,16 @@ const COUNT_INTERVAL: Duration = Duration::from_secs(2);
 
 /// Which fixed dimension a record variable runs along.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Along {
+pub enum Along {
+    /// `node`, N + 1 values.
     Node,
+    /// `element`, N values.
     Element,
 }
 
 /// The record variables besides `time`, in file (and writing) order:
 /// name, dimension, units, long name. The last [`CONTENTS_FIELDS`] are the contents'.
-const FIELDS: [(&str, Along, &str, &str); 8] = [
+pub const FIELDS: [(&str, Along, &str, &str); 8] = [
     ("x", Along::Node, "m", "horizontal position of the node"),
     (
         "y",
@@ -132,9 +134,28 @@ const FIELDS: [(&str, Along, &str, &str); 8] = [
 const CONTENTS_FIELDS: usize = 3;
 
 /// The record variables of a file of `layout`.
-fn fields(layout: &ResultsLayout) -> &'static [(&'static str, Along, &'static str, &'static str)] {
+pub fn fields(
+    layout: &ResultsLayout,
+) -> &'static [(&'static str, Along, &'static str, &'static str)] {
     let skipped = if layout.contents { 0 } else { CONTENTS_FIELDS };
     &FIELDS[..FIELDS.len() - skipped]
+}
+
+/// Calls `f` with each value of the record variable `name` (one of [`FIELDS`]) of
+/// sample `s`, along its dimension.
+pub fn field_values(name: &str, s: &Sample<'_>, mut f: impl FnMut(f64)) {
+    let mut each = |v: &[f64]| v.iter().for_each(|x| f(*x));
+    match name {
+        "x" => s.positions.iter().for_each(|p| f(p.x)),
+        "y" => s.positions.iter().for_each(|p| f(p.y)),
+        "tension_effective" => each(s.tension_effective),
+        "tension_wall" => each(s.tension_wall),
+        "bending_moment" => each(s.bending_moment),
+        "internal_pressure" => each(s.internal_pressure),
+        "contents_density" => each(s.contents_density),
+        "contents_velocity" => each(s.contents_velocity),
+        _ => unreachable!("every field is listed"),
+    }
 }
 
 /// State shared by the `netcdf3` writer and [`FieldsNetcdf::create`].
@@ -401,17 +422,7 @@ impl FieldsNetcdf {
         let mut put = |v: &[f64]| v.iter().for_each(|x| b.extend_from_slice(&x.to_be_bytes()));
         put(&[s.time]);
         for &(name, _, _, _) in self.fields {
-            match name {
-                "x" => s.positions.iter().for_each(|p| put(&[p.x])),
-                "y" => s.positions.iter().for_each(|p| put(&[p.y])),
-                "tension_effective" => put(s.tension_effective),
-                "tension_wall" => put(s.tension_wall),
-                "bending_moment" => put(s.bending_moment),
-                "internal_pressure" => put(s.internal_pressure),
-                "contents_density" => put(s.contents_density),
-                "contents_velocity" => put(s.contents_velocity),
-                _ => unreachable!("every field is listed"),
-            }
+            field_values(name, s, |x| put(&[x]));
         }
         debug_assert_eq!(self.buf.len(), self.record_size);
         if let Err(e) = self.file.write_all(&self.buf) {

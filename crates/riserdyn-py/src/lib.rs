@@ -1,0 +1,408 @@
+//! The native part of the `riserdyn` Python package (PyO3): cases loaded, changed and
+//! validated by the same code as the command's case files (`riserdyn-io`), and runs of
+//! the library's simulation, with the GIL released, returning their time series and
+//! fields as numpy arrays. The package's Python layer (`python/riserdyn`) wraps the
+//! results (pandas, xarray).
+
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use numpy::{IntoPyArray, PyArray2, PyArrayMethods};
+use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
+use riserdyn::output::{RecordError, Recorder, Sample};
+use riserdyn::simulation::SimulationError as RunError;
+use riserdyn::Simulation;
+use riserdyn_io::case::{
+    default_case_text, load_case_str, resolved_case_toml, CaseError as LoadError, LoadedCase,
+    Location,
+};
+use riserdyn_io::results::{csv, netcdf, ResultsLayout};
+
+pyo3::create_exception!(
+    _riserdyn,
+    CaseError,
+    PyValueError,
+    "A case that cannot be loaded or run as given. `key`, `value` and `line` locate its \
+     first problem (None where they do not apply); `problems` lists every one as dicts \
+     with the same keys and `message`."
+);
+pyo3::create_exception!(
+    _riserdyn,
+    SimulationError,
+    PyRuntimeError,
+    "A run that stopped early (it diverged, or the results could not be kept): \
+     `results` holds what it computed up to then."
+);
+
+/// The Python exception for a case that does not load, with its problems located.
+fn case_error(py: Python<'_>, e: &LoadError) -> PyErr {
+    let err = CaseError::new_err(e.to_string());
+    let problems = PyList::empty(py);
+    let located = |p: &riserdyn_io::case::Problem| -> PyResult<Bound<'_, PyDict>> {
+        let d = PyDict::new(py);
+        d.set_item("key", &p.key)?;
+        d.set_item("value", p.value.clone())?;
+        d.set_item("message", &p.message)?;
+        d.set_item(
+            "line",
+            match &p.location {
+                Location::Line { line, .. } => Some(*line),
+                _ => None,
+            },
+        )?;
+        Ok(d)
+    };
+    let mut first: Option<Bound<'_, PyDict>> = None;
+    for p in e.problems() {
+        if let Ok(d) = located(p) {
+            first.get_or_insert_with(|| d.clone());
+            let _ = problems.append(d);
+        }
+    }
+    let value = err.value(py);
+    let none = py.None();
+    for key in ["key", "value", "line"] {
+        let v = first
+            .as_ref()
+            .and_then(|d| d.get_item(key).ok().flatten())
+            .unwrap_or_else(|| none.clone_ref(py).into_bound(py));
+        let _ = value.setattr(key, v);
+    }
+    let _ = value.setattr("problems", problems);
+    err
+}
+
+/// A riserdyn case: the text of a case file, the `KEY=VALUE` overrides applied to it,
+/// and the validated case they give.
+#[pyclass(name = "Case", module = "riserdyn", frozen)]
+#[derive(Clone)]
+struct Case {
+    text: String,
+    origin: String,
+    overrides: Vec<String>,
+    loaded: LoadedCase,
+}
+
+impl Case {
+    fn parse(
+        py: Python<'_>,
+        text: String,
+        origin: String,
+        overrides: Vec<String>,
+    ) -> PyResult<Self> {
+        let loaded = load_case_str(&text, &origin, &overrides).map_err(|e| case_error(py, &e))?;
+        Ok(Self {
+            text,
+            origin,
+            overrides,
+            loaded,
+        })
+    }
+}
+
+/// `value` as a TOML value for an override: booleans, numbers (Python's repr, which
+/// reads back to the same float), strings (quoted), lists and tuples of them.
+fn toml_literal(value: &Bound<'_, PyAny>) -> PyResult<String> {
+    if value.is_instance_of::<PyBool>() {
+        return Ok(if value.extract::<bool>()? {
+            "true"
+        } else {
+            "false"
+        }
+        .into());
+    }
+    if value.is_instance_of::<PyInt>() || value.is_instance_of::<PyFloat>() {
+        return Ok(value.repr()?.to_string());
+    }
+    if let Ok(s) = value.cast::<PyString>() {
+        return Ok(toml::Value::String(s.to_string()).to_string());
+    }
+    if value.is_instance_of::<PyList>() || value.is_instance_of::<PyTuple>() {
+        let items = value
+            .try_iter()?
+            .map(|v| toml_literal(&v?))
+            .collect::<PyResult<Vec<_>>>()?;
+        return Ok(format!("[{}]", items.join(", ")));
+    }
+    Err(PyValueError::new_err(format!(
+        "cannot write {} as a case value: expected a bool, a number, a string or a list",
+        value.repr()?
+    )))
+}
+
+#[pymethods]
+impl Case {
+    /// The embedded default case (the paper's riser in its wave, test T2), as
+    /// `riserdyn init` writes it.
+    #[staticmethod]
+    fn default(py: Python<'_>) -> PyResult<Self> {
+        Self::parse(
+            py,
+            default_case_text().into(),
+            "default case".into(),
+            vec![],
+        )
+    }
+
+    /// Loads a case file (TOML). Files it names are relative to its directory.
+    #[staticmethod]
+    fn load(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            CaseError::new_err(format!("cannot read case file {}: {e}", path.display()))
+        })?;
+        Self::parse(py, text, path.display().to_string(), vec![])
+    }
+
+    /// A case from the text of a case file.
+    #[staticmethod]
+    #[pyo3(signature = (text, origin = "<toml>".to_string()))]
+    fn from_toml(py: Python<'_>, text: String, origin: String) -> PyResult<Self> {
+        Self::parse(py, text, origin, vec![])
+    }
+
+    /// A case from a dict laid out as a case file (`{"riser": {"length": 1400.0, ...}}`),
+    /// through its JSON form.
+    #[staticmethod]
+    fn from_dict(py: Python<'_>, d: &Bound<'_, PyDict>) -> PyResult<Self> {
+        let json: String = py.import("json")?.call_method1("dumps", (d,))?.extract()?;
+        let value: serde_json::Value = serde_json::from_str(&json)
+            .map_err(|e| CaseError::new_err(format!("the dict is not a case: {e}")))?;
+        let text = toml::to_string(&value)
+            .map_err(|e| CaseError::new_err(format!("the dict is not a case: {e}")))?;
+        Self::parse(py, text, "<dict>".into(), vec![])
+    }
+
+    /// A copy of the case with the dotted key `key` (that of `riserdyn run --set`, e.g.
+    /// "waves.height") set to `value`. Raises CaseError (and keeps this case as it
+    /// was) when the result is not a valid case.
+    fn set(&self, py: Python<'_>, key: &str, value: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let mut overrides = self.overrides.clone();
+        overrides.push(format!("{key}={}", toml_literal(value)?));
+        Self::parse(py, self.text.clone(), self.origin.clone(), overrides)
+    }
+
+    /// A copy of the case with every dotted key of `changes` set to its value, in order
+    /// and validated once at the end: for keys that only make a valid case together
+    /// (`{"waves.kind": "jonswap", "waves.significant_height": 6.0, ...}`).
+    fn update(&self, py: Python<'_>, changes: &Bound<'_, PyDict>) -> PyResult<Self> {
+        let mut overrides = self.overrides.clone();
+        for (key, value) in changes.iter() {
+            overrides.push(format!(
+                "{}={}",
+                key.extract::<String>()?,
+                toml_literal(&value)?
+            ));
+        }
+        Self::parse(py, self.text.clone(), self.origin.clone(), overrides)
+    }
+
+    /// The case file with every default filled in (loading it gives the same case).
+    fn to_toml(&self) -> String {
+        resolved_case_toml(&self.loaded)
+    }
+
+    /// The case's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.loaded.case.name.clone()
+    }
+
+    /// The overrides applied to the text, in order.
+    #[getter]
+    fn overrides(&self) -> Vec<String> {
+        self.overrides.clone()
+    }
+
+    /// Where the text came from.
+    #[getter]
+    fn origin(&self) -> String {
+        self.origin.clone()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Case({:?}, origin={:?}, overrides={:?})",
+            self.loaded.case.name, self.origin, self.overrides
+        )
+    }
+}
+
+/// Keeps the samples in memory, in the columns of timeseries.csv and the fields of
+/// fields.nc; every so often takes the GIL to report progress and to see a Ctrl-C.
+struct Collect<'a> {
+    rows: Vec<[f64; 10]>,
+    fields: Vec<(&'static str, Vec<f64>)>,
+    stop: &'a AtomicBool,
+    progress: Option<Py<PyAny>>,
+    duration: f64,
+    checked: Instant,
+    /// The Python exception that stopped the run (a KeyboardInterrupt, or the progress
+    /// callback's).
+    raised: Option<PyErr>,
+}
+
+/// How often a run takes the GIL back (progress, signals).
+const CHECK_INTERVAL: Duration = Duration::from_millis(100);
+
+impl Recorder for Collect<'_> {
+    fn record(&mut self, sample: &Sample<'_>) -> Result<(), RecordError> {
+        self.rows.push(csv::row(sample));
+        for (name, values) in &mut self.fields {
+            netcdf::field_values(name, sample, |v| values.push(v));
+        }
+        if self.checked.elapsed() >= CHECK_INTERVAL {
+            self.checked = Instant::now();
+            let outcome = Python::attach(|py| -> PyResult<()> {
+                py.check_signals()?;
+                if let Some(p) = &self.progress {
+                    p.call1(py, (sample.time, self.duration))?;
+                }
+                Ok(())
+            });
+            if let Err(e) = outcome {
+                self.raised = Some(e);
+                self.stop.store(true, Ordering::Relaxed);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Runs `case` (the GIL released) and returns its results as a dict of numpy arrays
+/// (the Python layer's `riserdyn.run` wraps it).
+#[pyfunction]
+#[pyo3(signature = (case, progress = None, force = false))]
+fn run(
+    py: Python<'_>,
+    case: &Case,
+    progress: Option<Py<PyAny>>,
+    force: bool,
+) -> PyResult<Py<PyDict>> {
+    let loaded = &case.loaded;
+    if let (Some(message), false) = (loaded.unusual_message(), force) {
+        return Err(CaseError::new_err(format!(
+            "{message}\n(force=True runs the case anyway)"
+        )));
+    }
+    let sim = Simulation::new(&loaded.case).map_err(|e| CaseError::new_err(e.to_string()))?;
+    let layout = ResultsLayout {
+        case_name: loaded.case.name.clone(),
+        arc_length_node: sim.arc_lengths(),
+        planned_records: usize::try_from(sim.output_times().total()).unwrap_or(0),
+        contents: loaded.case.contents.flow().is_some(),
+    };
+    let stop = AtomicBool::new(false);
+    let mut collect = Collect {
+        rows: Vec::with_capacity(layout.planned_records),
+        fields: netcdf::fields(&layout)
+            .iter()
+            .map(|f| (f.0, Vec::new()))
+            .collect(),
+        stop: &stop,
+        progress,
+        duration: loaded.case.simulation.duration,
+        checked: Instant::now(),
+        raised: None,
+    };
+    let outcome = py.detach(|| sim.run_until(&mut collect, &stop));
+    let results = results_dict(py, &layout, &collect, &sim, &outcome)?;
+    match (outcome, collect.raised) {
+        (Ok(_), _) => Ok(results.unbind()),
+        (Err(_), Some(raised)) => {
+            if raised.is_instance_of::<PyKeyboardInterrupt>(py) {
+                let _ = raised.value(py).setattr("results", &results);
+            }
+            Err(raised)
+        }
+        (Err(failure), None) => {
+            let err = match failure.error {
+                RunError::Interrupted { .. } => PyKeyboardInterrupt::new_err("interrupted"),
+                e => SimulationError::new_err(e.to_string()),
+            };
+            let _ = err.value(py).setattr("results", &results);
+            Err(err)
+        }
+    }
+}
+
+/// The results of a run as a dict: `timeseries` (column → array), `timeseries_units`,
+/// `fields` (name → 2-D array, time × node or element), `field_attributes` (name →
+/// (dimension, units, long name)), `arc_length_node`, `arc_length_element`, `case_name`,
+/// `status`, `end_time` and the integrator's counters.
+fn results_dict<'py>(
+    py: Python<'py>,
+    layout: &ResultsLayout,
+    collect: &Collect<'_>,
+    sim: &Simulation,
+    outcome: &Result<riserdyn::simulation::RunReport, riserdyn::simulation::RunFailure>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let series = PyDict::new(py);
+    let units = PyDict::new(py);
+    for (k, (name, unit)) in csv::COLUMNS.iter().zip(csv::UNITS).enumerate() {
+        let column: Vec<f64> = collect.rows.iter().map(|r| r[k]).collect();
+        series.set_item(*name, column.into_pyarray(py))?;
+        units.set_item(*name, unit)?;
+    }
+    d.set_item("timeseries", series)?;
+    d.set_item("timeseries_units", units)?;
+    let nodes = layout.arc_length_node.len();
+    let records = collect.rows.len();
+    let fields = PyDict::new(py);
+    let attributes = PyDict::new(py);
+    for ((name, values), &(_, along, unit, long_name)) in
+        collect.fields.iter().zip(netcdf::fields(layout))
+    {
+        let (dim, width) = match along {
+            netcdf::Along::Node => ("node", nodes),
+            netcdf::Along::Element => ("element", nodes - 1),
+        };
+        let array = values.clone().into_pyarray(py).reshape([records, width])?;
+        let array: Bound<'py, PyArray2<f64>> = array;
+        fields.set_item(*name, array)?;
+        attributes.set_item(*name, (dim, unit, long_name))?;
+    }
+    d.set_item("fields", fields)?;
+    d.set_item("field_attributes", attributes)?;
+    let s = &layout.arc_length_node;
+    let mid: Vec<f64> = s.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
+    d.set_item("arc_length_node", s.clone().into_pyarray(py))?;
+    d.set_item("arc_length_element", mid.into_pyarray(py))?;
+    d.set_item("case_name", &layout.case_name)?;
+    let (status, report, error) = match outcome {
+        Ok(r) => ("completed", r, None),
+        Err(f) => (
+            match f.error {
+                RunError::Interrupted { .. } => "interrupted",
+                _ => "failed",
+            },
+            &f.report,
+            Some(f.error.to_string()),
+        ),
+    };
+    d.set_item("status", status)?;
+    d.set_item("error", error)?;
+    d.set_item("end_time", report.end_time)?;
+    let st = report.statistics;
+    d.set_item("steps", st.steps)?;
+    d.set_item("rejected_steps", st.rejected_steps)?;
+    d.set_item("force_evaluations", st.force_evaluations)?;
+    d.set_item("newton_iterations", st.newton_iterations)?;
+    d.set_item("factorizations", st.factorizations)?;
+    d.set_item("warnings", sim.warnings().to_vec())?;
+    Ok(d)
+}
+
+/// The native module `riserdyn._riserdyn`.
+#[pymodule]
+fn _riserdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Case>()?;
+    m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add("CaseError", m.py().get_type::<CaseError>())?;
+    m.add("SimulationError", m.py().get_type::<SimulationError>())?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

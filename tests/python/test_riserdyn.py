@@ -1,0 +1,161 @@
+"""The Python package against the command (issue 13): the same case gives the same
+numbers bit for bit; bad input raises CaseError with key, value and line; Ctrl-C stops
+a run cleanly; the GIL is released while Rust runs; the stubs cover the package.
+
+    pip install ./crates/riserdyn-py netCDF4 xarray pandas pytest
+    cargo build --release -p riserdyn-cli
+    pytest tests/python
+"""
+
+from __future__ import annotations
+
+import ast
+import os
+import signal
+import subprocess
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import riserdyn
+
+REPO = Path(__file__).resolve().parents[2]
+BINARY = REPO / "target" / "release" / "riserdyn"
+
+
+def cli_run(tmp_path: Path, sets: list[str]) -> Path:
+    out = tmp_path / "cli"
+    args = [str(BINARY), "run", "--quiet", "--out", str(out)]
+    for s in sets:
+        args += ["--set", s]
+    subprocess.run(args, check=True, capture_output=True)
+    return out
+
+
+SHORT = ["simulation.duration=40"]
+
+
+def test_run_equals_the_command_bit_for_bit(tmp_path):
+    netCDF4 = pytest.importorskip("netCDF4")
+    for sets in (SHORT, SHORT + ["waves.kind=jonswap", "waves.significant_height=6",
+                                 "waves.peak_period=10", "contents.model=none"]):
+        out = cli_run(tmp_path, sets)
+        changes = {}
+        for s in sets:
+            key, value = s.split("=", 1)
+            try:
+                changes[key] = float(value)
+            except ValueError:
+                changes[key] = value
+        case = riserdyn.Case.default().update(changes)
+        r = riserdyn.run(case)
+        assert r.status == "completed"
+        csv = np.genfromtxt(out / "timeseries.csv", delimiter=",", names=True)
+        assert list(csv.dtype.names) == list(r.timeseries)
+        for name in csv.dtype.names:
+            assert np.array_equal(csv[name], r.timeseries[name]), name
+        with netCDF4.Dataset(out / "fields.nc") as nc:
+            ds = r.fields
+            assert set(ds.data_vars) == set(nc.variables) - {
+                "time", "arc_length_node", "arc_length_element"}
+            for name in ds.data_vars:
+                v = nc.variables[name]
+                assert np.array_equal(np.asarray(v[:]), ds[name].values), name
+                assert ds[name].dims == v.dimensions
+                assert ds[name].attrs["units"] == v.units
+                assert ds[name].attrs["long_name"] == v.long_name
+            for c in ("arc_length_node", "arc_length_element", "time"):
+                assert np.array_equal(np.asarray(nc.variables[c][:]), ds[c].values), c
+
+
+def test_the_default_case_s_last_top_tension(tmp_path):
+    out = cli_run(tmp_path, [])
+    last = float((out / "timeseries.csv").read_text().splitlines()[-1].split(",")[1])
+    r = riserdyn.run(riserdyn.Case.default())
+    assert r.timeseries["top_tension_effective"][-1] == last
+    df = pytest.importorskip("pandas") and r.dataframe()
+    assert df.index.name == "time" and df["top_tension_effective"].iloc[-1] == last
+
+
+def test_bad_input_raises_case_error_with_key_value_and_line():
+    with pytest.raises(riserdyn.CaseError) as e:
+        riserdyn.Case.default().set("waves.height", -1.5)
+    assert e.value.key == "waves.height" and e.value.value == "-1.5"
+    assert e.value.line is None  # set by an override, not in the text
+    assert "waves.height" in str(e.value)
+    text = riserdyn.Case.default().to_toml().replace("period = 10.0", "period = -10.0", 1)
+    with pytest.raises(riserdyn.CaseError) as e:
+        riserdyn.Case.from_toml(text)
+    lines = text.splitlines()
+    expected = next(i for i, l in enumerate(lines, 1) if l.startswith("period = -10.0"))
+    assert (e.value.key, e.value.value, e.value.line) == ("waves.period", "-10", expected)
+    with pytest.raises(riserdyn.CaseError) as e:
+        riserdyn.Case.default().set("riser.no_such_key", 1)
+    assert e.value.key == "riser.no_such_key"
+    with pytest.raises(riserdyn.CaseError):
+        riserdyn.Case.load("/no/such/case.toml")
+
+
+def test_cases_round_trip():
+    case = riserdyn.Case.default().set("waves.height", 4.5)
+    again = riserdyn.Case.from_toml(case.to_toml())
+    assert again.to_toml() == case.to_toml()
+    import json
+    try:
+        import tomllib
+    except ImportError:
+        pytest.skip("tomllib needs Python 3.11")
+    d = tomllib.loads(case.to_toml())
+    assert riserdyn.Case.from_dict(json.loads(json.dumps(d))).to_toml() == case.to_toml()
+
+
+def test_ctrl_c_stops_a_run_cleanly():
+    case = riserdyn.Case.default().set("simulation.duration", 100000.0).set(
+        "simulation.output_interval", 1.0)
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt) as e:
+        riserdyn.run(case, force=True)
+    timer.cancel()
+    r = e.value.results
+    assert r.status == "interrupted" and 0 < r.end_time < 100000.0
+    assert len(r.time) == len(r.timeseries["top_tension_effective"]) > 1
+
+
+def test_the_gil_is_released_and_progress_reported():
+    count = 0
+    stop = False
+
+    def spin():
+        nonlocal count
+        while not stop:
+            count += 1
+
+    t = threading.Thread(target=spin)
+    t.start()
+    seen = []
+    case = riserdyn.Case.default().set("simulation.duration", 2000.0)
+    start = time.perf_counter()
+    riserdyn.run(case, progress=lambda now, total: seen.append((now, total)))
+    wall = time.perf_counter() - start
+    stop = True
+    t.join()
+    # The other thread ran all along (with the GIL held it could not have).
+    assert count > 10000, (count, wall)
+    assert seen and all(total == 2000.0 for _, total in seen)
+
+
+def test_the_stubs_cover_the_package():
+    stub = Path(riserdyn.__file__).with_suffix(".pyi")
+    assert stub.exists() and (stub.parent / "py.typed").exists()
+    tree = ast.parse(stub.read_text())
+    names = {n.name for n in tree.body if isinstance(n, (ast.ClassDef, ast.FunctionDef))}
+    names |= {t.id for n in tree.body if isinstance(n, ast.AnnAssign) for t in [n.target]}
+    assert set(riserdyn.__all__) <= names, set(riserdyn.__all__) - names
+    case_methods = {n.name for n in tree.body if isinstance(n, ast.ClassDef) and n.name == "Case"
+                    for n in n.body if isinstance(n, ast.FunctionDef)}
+    public = {m for m in dir(riserdyn.Case) if not m.startswith("_")}
+    assert public <= case_methods, public - case_methods
