@@ -159,3 +159,19 @@ def test_the_stubs_cover_the_package():
                     for n in n.body if isinstance(n, ast.FunctionDef)}
     public = {m for m in dir(riserdyn.Case) if not m.startswith("_")}
     assert public <= case_methods, public - case_methods
+
+
+def test_statics_and_modes_equal_the_command(tmp_path):
+    import json
+
+    out = tmp_path / "modes"
+    subprocess.run([str(BINARY), "modes", "--count", "5", "--out", str(out)], check=True,
+                   capture_output=True)
+    cli = json.loads((out / "modes.json").read_text())
+    m = riserdyn.modes(riserdyn.Case.default(), count=5)
+    frequencies = cli["frequencies_hz"]
+    assert np.array_equal(m["frequencies"], frequencies)
+    assert m["shapes"].shape == (5, 81, 2)
+    s = riserdyn.statics(riserdyn.Case.default())
+    assert s["residual"] < 1e-3 and s["positions"].shape == (81, 2)
+    assert np.array_equal(s["positions"], m["positions"])

@@ -396,11 +396,81 @@ fn results_dict<'py>(
     Ok(d)
 }
 
+/// The static equilibrium of `case`: its own start when it starts from statics, else
+/// solved from its catenary.
+fn static_state(case: &Case) -> PyResult<(Simulation, riserdyn::statics::StaticSolution)> {
+    let sim = Simulation::new(&case.loaded.case).map_err(|e| CaseError::new_err(e.to_string()))?;
+    let statics = match sim.statics() {
+        Some(s) => s.clone(),
+        None => riserdyn::statics::solve_statics(
+            sim.case(),
+            &sim.catenary().nodes(&sim.arc_lengths()),
+            riserdyn::statics::StaticsOptions::default(),
+        )
+        .map_err(|e| SimulationError::new_err(e.to_string()))?,
+    };
+    Ok((sim, statics))
+}
+
+/// Node positions (N + 1) as an array of shape (N + 1, 2), m.
+fn positions<'py>(py: Python<'py>, p: &[riserdyn::Vec2]) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let flat: Vec<f64> = p.iter().flat_map(|q| [q.x, q.y]).collect();
+    flat.into_pyarray(py).reshape([p.len(), 2])
+}
+
+/// The static equilibrium of `case` in still water (the contents at their mean
+/// density): `positions` (N + 1, 2) m, `arc_length_node` m, `iterations`, `residual`
+/// (N, the largest nodal force left).
+#[pyfunction]
+fn statics(py: Python<'_>, case: &Case) -> PyResult<Py<PyDict>> {
+    let (sim, s) = py.detach(|| static_state(case))?;
+    let d = PyDict::new(py);
+    d.set_item("positions", positions(py, &s.positions)?)?;
+    d.set_item("arc_length_node", sim.arc_lengths().into_pyarray(py))?;
+    d.set_item("iterations", s.iterations)?;
+    d.set_item("residual", s.residual)?;
+    Ok(d.unbind())
+}
+
+/// The lowest `count` natural modes of `case` about its static equilibrium:
+/// `frequencies` (Hz), `shapes` (count, N + 1, 2; each scaled to a largest nodal
+/// displacement of 1 m), `modal_masses` (kg), `axial_shares` (0 transverse to 1
+/// axial), `positions` of the equilibrium (N + 1, 2) m.
+#[pyfunction]
+#[pyo3(signature = (case, count = 10))]
+fn modes(py: Python<'_>, case: &Case, count: usize) -> PyResult<Py<PyDict>> {
+    let (s, m) = py.detach(|| -> PyResult<_> {
+        let (sim, s) = static_state(case)?;
+        let m = riserdyn::modes::natural_modes(sim.case(), &s.positions, count)
+            .map_err(|e| SimulationError::new_err(e.to_string()))?;
+        Ok((s, m))
+    })?;
+    let d = PyDict::new(py);
+    let nodes = s.positions.len();
+    let flat: Vec<f64> = m
+        .shapes
+        .iter()
+        .flat_map(|shape| shape.iter().flat_map(|q| [q.x, q.y]))
+        .collect();
+    d.set_item("frequencies", m.frequencies.clone().into_pyarray(py))?;
+    d.set_item(
+        "shapes",
+        flat.into_pyarray(py)
+            .reshape([m.frequencies.len(), nodes, 2])?,
+    )?;
+    d.set_item("modal_masses", m.modal_masses.clone().into_pyarray(py))?;
+    d.set_item("axial_shares", m.axial_shares.clone().into_pyarray(py))?;
+    d.set_item("positions", positions(py, &s.positions)?)?;
+    Ok(d.unbind())
+}
+
 /// The native module `riserdyn._riserdyn`.
 #[pymodule]
 fn _riserdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Case>()?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add_function(wrap_pyfunction!(statics, m)?)?;
+    m.add_function(wrap_pyfunction!(modes, m)?)?;
     m.add("CaseError", m.py().get_type::<CaseError>())?;
     m.add("SimulationError", m.py().get_type::<SimulationError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

@@ -18,10 +18,11 @@ from typing import Any, Callable, Dict, Optional
 
 import numpy as np
 
-from ._riserdyn import Case, CaseError, SimulationError, __version__
+from ._riserdyn import Case, CaseError, SimulationError, __version__, modes, statics
 from ._riserdyn import run as _run
 
-__all__ = ["Case", "CaseError", "SimulationError", "Results", "run", "__version__"]
+__all__ = ["Case", "CaseError", "SimulationError", "Results", "run", "statics", "modes",
+           "__version__"]
 
 
 class Results:
