@@ -11,6 +11,7 @@ mod progress;
 mod report;
 mod resonance;
 mod resources;
+mod shards;
 mod stop;
 mod study;
 
@@ -69,10 +70,17 @@ enum Command {
     },
     /// Run a study: the built-in `paper` or `paper-corrected` (the paper's 14 cases), or a
     /// study file. Writes one results directory per case and `study/` with the figures
-    /// and report.md / report.html.
+    /// and report.md / report.html. `--shard I/N` runs the I-th of N disjoint slices of
+    /// the cases and no report; `riserdyn study merge DIR...` then builds the report
+    /// from the shards' directories (into the first, or --out).
     Study {
-        /// `paper`, `paper-corrected`, or a study file (TOML).
+        /// `paper`, `paper-corrected`, a study file (TOML), or `merge`.
         study: String,
+        /// With `merge`: the shards' output directories.
+        dirs: Vec<PathBuf>,
+        /// Run only the I-th of N slices of the cases (cases k with k mod N = I - 1).
+        #[arg(long, value_name = "I/N")]
+        shard: Option<String>,
         /// Output directory (default: study-<name>).
         #[arg(long)]
         out: Option<PathBuf>,
@@ -148,11 +156,26 @@ fn main() -> ExitCode {
         Command::Init { path, force } => init(&path, force),
         Command::Study {
             study,
+            dirs,
+            shard,
             out,
             jobs,
             quiet,
             force,
-        } => run_study(&study, out, jobs.map(|j| j as usize), quiet, force),
+        } => match (study.as_str(), shard) {
+            ("merge", None) => merge_study(&dirs, out),
+            ("merge", Some(_)) => Err(input(anyhow::anyhow!(
+                "riserdyn study merge takes the shards' directories, not --shard"
+            ))),
+            _ if !dirs.is_empty() => Err(input(anyhow::anyhow!(
+                "riserdyn study {study} takes one study; directories are for `riserdyn study merge DIR...`"
+            ))),
+            (_, shard) => shard
+                .map(|s| shards::Shard::parse(&s))
+                .transpose()
+                .map_err(|e| input(anyhow::anyhow!(e)))
+                .and_then(|shard| run_study(&study, out, jobs.map(|j| j as usize), quiet, force, shard)),
+        },
         Command::Modes {
             case,
             count,
@@ -416,6 +439,7 @@ fn run_study(
     jobs: Option<usize>,
     quiet: bool,
     force: bool,
+    shard: Option<shards::Shard>,
 ) -> Result<(), Failure> {
     use riserdyn_io::study::{load_study, CaseLimit};
     let limit = if force {
@@ -423,7 +447,10 @@ fn run_study(
     } else {
         CaseLimit::Capped
     };
-    let study = load_study(name, limit).map_err(|e| input(anyhow::anyhow!("{e}")))?;
+    let mut study = load_study(name, limit).map_err(|e| input(anyhow::anyhow!("{e}")))?;
+    if let Some(shard) = shard {
+        shards::select(&mut study, shard);
+    }
     for c in &study.cases {
         refuse_unusual(&c.loaded, force).map_err(|f| Failure {
             error: f.error.context(format!("case {}", c.name)),
@@ -460,8 +487,49 @@ fn run_study(
             ),
         });
     }
-    let dir = study::study_dir(&out);
-    report::write(&dir, &study, &outcome)
+    if let Some(shard) = shard {
+        shards::write(&out, &shards::study_reference(name), shard, &outcome)
+            .with_context(|| format!("writing the shard's outcomes into {}", out.display()))
+            .map_err(io)?;
+        println!(
+            "study {} shard {}/{}: {} cases in {:.2} s wall on {} threads, in {}; \
+             `riserdyn study merge` the shards' directories for the report",
+            outcome.name,
+            shard.index,
+            shard.count,
+            outcome.cases.len(),
+            outcome.wall_time,
+            outcome.jobs,
+            out.display()
+        );
+        return Ok(());
+    }
+    write_report(&out, &study, &outcome)
+}
+
+/// `riserdyn study merge DIR...`: the report of a study run in shards.
+fn merge_study(dirs: &[PathBuf], out: Option<PathBuf>) -> Result<(), Failure> {
+    let Some(first) = dirs.first() else {
+        return Err(input(anyhow::anyhow!(
+            "riserdyn study merge needs the shards' output directories"
+        )));
+    };
+    let (study, outcome) = shards::merge(dirs).map_err(|e| input(anyhow::anyhow!(e)))?;
+    let out = out.unwrap_or_else(|| first.clone());
+    std::fs::create_dir_all(&out)
+        .with_context(|| format!("creating {}", out.display()))
+        .map_err(io)?;
+    write_report(&out, &study, &outcome)
+}
+
+/// Writes the report of `outcome` into `out/study` and says where it is.
+fn write_report(
+    out: &Path,
+    study: &riserdyn_io::study::Study,
+    outcome: &study::StudyOutcome,
+) -> Result<(), Failure> {
+    let dir = study::study_dir(out);
+    report::write(&dir, study, outcome)
         .with_context(|| format!("writing the report into {}", dir.display()))
         .map_err(io)?;
     for c in &outcome.cases {

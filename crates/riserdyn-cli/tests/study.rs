@@ -100,3 +100,93 @@ fn a_bad_sweep_is_refused_with_its_line_key_and_value() {
     );
     assert!(!dir.path().join("o").exists());
 }
+
+/// Runs the riserdyn binary in `dir` with `args`, which must succeed.
+fn riserdyn_ok(dir: &Path, args: &[&str]) {
+    let o = Command::new(env!("CARGO_BIN_EXE_riserdyn"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
+#[test]
+fn three_shards_merged_give_the_report_of_one_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("small.toml"), STUDY).unwrap();
+    study(d, "2", "one");
+    for i in 1..=3 {
+        let (shard, out) = (format!("{i}/3"), format!("s{i}"));
+        riserdyn_ok(
+            d,
+            &[
+                "study",
+                "small.toml",
+                "--shard",
+                &shard,
+                "--out",
+                &out,
+                "--quiet",
+            ],
+        );
+        // A shard writes no report.
+        assert!(!d.join(&out).join("study").exists());
+    }
+    riserdyn_ok(d, &["study", "merge", "s1", "s2", "s3", "--out", "merged"]);
+    let summary = |p: &str| -> serde_json::Value {
+        serde_json::from_str(
+            &std::fs::read_to_string(d.join(p).join("study/summary.json")).unwrap(),
+        )
+        .unwrap()
+    };
+    let (mut one, mut merged) = (summary("one"), summary("merged"));
+    // Timings aside: each case's wall time, and the finding on speed.
+    for s in [&mut one, &mut merged] {
+        for c in s["cases"].as_array_mut().unwrap() {
+            c.as_object_mut().unwrap().remove("wall_time_s");
+        }
+        s["findings"]
+            .as_array_mut()
+            .unwrap()
+            .retain(|f| !f["why"].as_str().unwrap().contains("of wall time"));
+    }
+    assert!(one["findings"].as_array().unwrap().len() >= 5);
+    for key in ["cases", "findings", "study", "start_up_s"] {
+        assert_eq!(one[key], merged[key], "{key}");
+    }
+    assert_eq!(one["cases"].as_array().unwrap().len(), 5);
+    // Each case ran in exactly one shard, with the files of the single run.
+    for (k, case) in ["T2", "T5", "TB7", "mesh_elements-40", "mesh_elements-60"]
+        .iter()
+        .enumerate()
+    {
+        let shard = format!("s{}", k % 3 + 1);
+        let a = std::fs::read(d.join("one").join(case).join("timeseries.csv")).unwrap();
+        let b = std::fs::read(d.join(&shard).join(case).join("timeseries.csv")).unwrap();
+        assert!(a == b, "{case}");
+        for other in (1..=3).map(|i| format!("s{i}")).filter(|s| *s != shard) {
+            assert!(!d.join(other).join(case).exists(), "{case} ran twice");
+        }
+    }
+    // A shard missing, or given twice: refused.
+    for dirs in [&["s1", "s2"][..], &["s1", "s1", "s2", "s3"]] {
+        let o = Command::new(env!("CARGO_BIN_EXE_riserdyn"))
+            .current_dir(d)
+            .args(["study", "merge"])
+            .args(dirs)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2), "{dirs:?}");
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            e.contains("shard 3/3 is missing") || e.contains("given twice"),
+            "{e}"
+        );
+    }
+}

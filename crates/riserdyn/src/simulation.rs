@@ -87,6 +87,7 @@ impl From<StaticsError> for SimulationError {
 
 /// What a run did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct RunReport {
     /// Integrator work counters.
     pub statistics: Statistics,

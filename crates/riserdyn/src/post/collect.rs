@@ -8,6 +8,7 @@ use crate::vec2::Vec2;
 
 /// Collected results of one run.
 #[derive(Clone, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Collector {
     /// Samples before this time (s) do not enter the field statistics (start-up).
     pub start_up: f64,

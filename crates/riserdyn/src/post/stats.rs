@@ -31,11 +31,52 @@ pub fn summarize(values: &[f64]) -> Option<Summary> {
 /// updated one sample at a time: no history is kept. The mean is Welford's running
 /// mean (Welford 1962), accurate for long records.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct FieldStatistics {
     count: u64,
     mean: Vec<f64>,
+    // Before the first sample ±∞, which JSON has no number for.
+    #[cfg_attr(feature = "serde", serde(with = "extended"))]
     min: Vec<f64>,
+    #[cfg_attr(feature = "serde", serde(with = "extended"))]
     max: Vec<f64>,
+}
+
+/// Numbers including ±∞ and NaN: finite ones as themselves, the others as the strings
+/// "inf", "-inf", "NaN".
+#[cfg(feature = "serde")]
+mod extended {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    #[derive(Serialize, Deserialize)]
+    #[serde(untagged)]
+    enum Number {
+        Finite(f64),
+        Named(String),
+    }
+
+    pub fn serialize<S: Serializer>(v: &[f64], s: S) -> Result<S::Ok, S::Error> {
+        v.iter()
+            .map(|&x| {
+                if x.is_finite() {
+                    Number::Finite(x)
+                } else {
+                    Number::Named(x.to_string())
+                }
+            })
+            .collect::<Vec<_>>()
+            .serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+        Vec::<Number>::deserialize(d)?
+            .into_iter()
+            .map(|n| match n {
+                Number::Finite(x) => Ok(x),
+                Number::Named(s) => s.parse().map_err(serde::de::Error::custom),
+            })
+            .collect()
+    }
 }
 
 impl FieldStatistics {
