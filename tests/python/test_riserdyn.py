@@ -50,7 +50,8 @@ def test_run_equals_the_command_bit_for_bit(tmp_path):
                 changes[key] = float(value)
             except ValueError:
                 changes[key] = value
-        case = riserdyn.Case.default().update(changes)
+        case = riserdyn.Case.default()
+        case.update(changes)
         r = riserdyn.run(case)
         assert r.status == "completed"
         csv = np.genfromtxt(out / "timeseries.csv", delimiter=",", names=True)
@@ -81,8 +82,11 @@ def test_the_default_case_s_last_top_tension(tmp_path):
 
 
 def test_bad_input_raises_case_error_with_key_value_and_line():
+    case = riserdyn.Case.default()
+    before = case.to_toml()
     with pytest.raises(riserdyn.CaseError) as e:
-        riserdyn.Case.default().set("waves.height", -1.5)
+        case.set("waves.height", -1.5)
+    assert case.to_toml() == before  # left as it was
     assert e.value.key == "waves.height" and e.value.value == "-1.5"
     assert e.value.line is None  # set by an override, not in the text
     assert "waves.height" in str(e.value)
@@ -100,7 +104,11 @@ def test_bad_input_raises_case_error_with_key_value_and_line():
 
 
 def test_cases_round_trip():
-    case = riserdyn.Case.default().set("waves.height", 4.5)
+    case = riserdyn.Case.default()
+    case.set("waves.height", 4.5)
+    copy = case.copy()
+    copy.set("waves.height", 2.0)
+    assert "height = 4.5" in case.to_toml() and "height = 2.0" in copy.to_toml()
     again = riserdyn.Case.from_toml(case.to_toml())
     assert again.to_toml() == case.to_toml()
     import json
@@ -113,8 +121,8 @@ def test_cases_round_trip():
 
 
 def test_ctrl_c_stops_a_run_cleanly():
-    case = riserdyn.Case.default().set("simulation.duration", 100000.0).set(
-        "simulation.output_interval", 1.0)
+    case = riserdyn.Case.default()
+    case.update({"simulation.duration": 100000.0, "simulation.output_interval": 1.0})
     timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
     timer.start()
     with pytest.raises(KeyboardInterrupt) as e:
@@ -137,7 +145,8 @@ def test_the_gil_is_released_and_progress_reported():
     t = threading.Thread(target=spin)
     t.start()
     seen = []
-    case = riserdyn.Case.default().set("simulation.duration", 2000.0)
+    case = riserdyn.Case.default()
+    case.set("simulation.duration", 2000.0)
     start = time.perf_counter()
     riserdyn.run(case, progress=lambda now, total: seen.append((now, total)))
     wall = time.perf_counter() - start

@@ -77,7 +77,7 @@ fn case_error(py: Python<'_>, e: &LoadError) -> PyErr {
 
 /// A riserdyn case: the text of a case file, the `KEY=VALUE` overrides applied to it,
 /// and the validated case they give.
-#[pyclass(name = "Case", module = "riserdyn", frozen)]
+#[pyclass(name = "Case", module = "riserdyn")]
 #[derive(Clone)]
 struct Case {
     text: String,
@@ -175,19 +175,21 @@ impl Case {
         Self::parse(py, text, "<dict>".into(), vec![])
     }
 
-    /// A copy of the case with the dotted key `key` (that of `riserdyn run --set`, e.g.
-    /// "waves.height") set to `value`. Raises CaseError (and keeps this case as it
-    /// was) when the result is not a valid case.
-    fn set(&self, py: Python<'_>, key: &str, value: &Bound<'_, PyAny>) -> PyResult<Self> {
+    /// Sets the dotted key `key` (that of `riserdyn run --set`, e.g. "waves.height")
+    /// to `value`, in place. Raises CaseError, and leaves the case as it was, when the
+    /// result is not a valid case.
+    fn set(&mut self, py: Python<'_>, key: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
         let mut overrides = self.overrides.clone();
         overrides.push(format!("{key}={}", toml_literal(value)?));
-        Self::parse(py, self.text.clone(), self.origin.clone(), overrides)
+        *self = Self::parse(py, self.text.clone(), self.origin.clone(), overrides)?;
+        Ok(())
     }
 
-    /// A copy of the case with every dotted key of `changes` set to its value, in order
-    /// and validated once at the end: for keys that only make a valid case together
-    /// (`{"waves.kind": "jonswap", "waves.significant_height": 6.0, ...}`).
-    fn update(&self, py: Python<'_>, changes: &Bound<'_, PyDict>) -> PyResult<Self> {
+    /// Sets every dotted key of `changes` to its value, in order, in place, validated
+    /// once at the end: for keys that only make a valid case together
+    /// (`{"waves.kind": "jonswap", "waves.significant_height": 6.0, ...}`). On
+    /// CaseError the case is left as it was.
+    fn update(&mut self, py: Python<'_>, changes: &Bound<'_, PyDict>) -> PyResult<()> {
         let mut overrides = self.overrides.clone();
         for (key, value) in changes.iter() {
             overrides.push(format!(
@@ -196,7 +198,13 @@ impl Case {
                 toml_literal(&value)?
             ));
         }
-        Self::parse(py, self.text.clone(), self.origin.clone(), overrides)
+        *self = Self::parse(py, self.text.clone(), self.origin.clone(), overrides)?;
+        Ok(())
+    }
+
+    /// An independent copy of the case.
+    fn copy(&self) -> Self {
+        self.clone()
     }
 
     /// The case file with every default filled in (loading it gives the same case).

@@ -2,7 +2,8 @@
 Mossa's 2-D lumped-mass model, with what riser engineers expect beyond it).
 
     import riserdyn
-    case = riserdyn.Case.default().set("waves.height", 4.0)
+    case = riserdyn.Case.default()
+    case.set("waves.height", 4.0)
     results = riserdyn.run(case)
     results.timeseries["top_tension_effective"]   # numpy array, N
     results.fields                                # xarray.Dataset, as fields.nc
