@@ -184,3 +184,14 @@ def test_statics_and_modes_equal_the_command(tmp_path):
     s = riserdyn.statics(riserdyn.Case.default())
     assert s["residual"] < 1e-3 and s["positions"].shape == (81, 2)
     assert np.array_equal(s["positions"], m["positions"])
+
+
+def test_warnings_are_typed_with_their_key():
+    case = riserdyn.Case.default()
+    case.set("simulation.duration", 1.0)
+    r = riserdyn.run(case)
+    kinds = {(w["kind"], w["key"]) for w in r.warnings}
+    # The paper's 5.12 m slugs on 17.5 m elements; its riser dips below the sea floor.
+    assert ("aliased-slugs", "contents.slug_wavelength") in kinds
+    assert ("below-sea-floor", "riser.length") in kinds
+    assert all(w["message"] for w in r.warnings)

@@ -556,7 +556,11 @@ fn summary(loaded: &LoadedCase, sim: &Simulation, ended: &Ended, wall: f64) -> s
         "version": env!("CARGO_PKG_VERSION"),
         "status": ended.status.name(),
         "error": ended.error,
-        "warnings": sim.warnings(),
+        "warnings": sim
+            .warnings()
+            .iter()
+            .map(|w| json!({"kind": w.kind.name(), "key": w.key, "message": w.message}))
+            .collect::<Vec<_>>(),
         "case_origin": loaded.origin,
         "overrides": loaded.overrides,
         "case": loaded.resolved,

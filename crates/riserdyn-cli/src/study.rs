@@ -150,7 +150,7 @@ fn run_case(
         report: ended.report,
         error: ended.error,
         interrupted: ended.status == crate::Status::Interrupted,
-        warnings: sim.warnings().to_vec(),
+        warnings: sim.warnings().iter().map(ToString::to_string).collect(),
         wall_time,
         arc_length_node: sim.arc_lengths(),
         laid_length: sim.catenary().laid_length(),

@@ -400,7 +400,15 @@ fn results_dict<'py>(
     d.set_item("force_evaluations", st.force_evaluations)?;
     d.set_item("newton_iterations", st.newton_iterations)?;
     d.set_item("factorizations", st.factorizations)?;
-    d.set_item("warnings", sim.warnings().to_vec())?;
+    let warnings = PyList::empty(py);
+    for w in sim.warnings() {
+        let item = PyDict::new(py);
+        item.set_item("kind", w.kind.name())?;
+        item.set_item("key", &w.key)?;
+        item.set_item("message", &w.message)?;
+        warnings.append(item)?;
+    }
+    d.set_item("warnings", warnings)?;
     Ok(d)
 }
 

@@ -30,6 +30,7 @@ pub mod stiffness;
 mod trig;
 pub mod vec2;
 pub mod vessel;
+pub mod warning;
 
 pub use simulation::{RunEstimate, RunFailure, RunReport, Simulation, SimulationError};
 pub use vec2::Vec2;

@@ -10,6 +10,7 @@ use crate::model::{
     WaveSpectrum,
 };
 use crate::simulation::shortest_forcing_period;
+use crate::warning::{Warning, WarningKind};
 
 /// Miche's coefficient of the breaking limit of regular waves,
 /// H_b = 0.142 λ tanh(k d) (Miche 1944; 1/7 in deep water, 0.78 d in shallow water).
@@ -108,16 +109,21 @@ pub fn refusals(case: &Case) -> Vec<InvalidParameter> {
 }
 
 /// Unusual but possible input: each warning names the key, the value and why.
-pub fn warnings(case: &Case) -> Vec<String> {
+pub fn warnings(case: &Case) -> Vec<Warning> {
     let mut out = Vec::new();
     let sea = &case.sea;
     if let Some((height, period)) = regular_wave(case) {
         let hb = breaking_height(period, sea.depth, sea.gravity);
         if height > hb {
-            out.push(format!(
-                "waves.height = {height} m is above the breaking height {hb:.2} m of a {period} s \
-                 wave in {} m of water (Miche): linear (Airy) kinematics overstate such a wave",
-                sea.depth
+            out.push(Warning::new(
+                WarningKind::BreakingWave,
+                "waves.height",
+                format!(
+                    "waves.height = {height} m is above the breaking height {hb:.2} m of a \
+                     {period} s wave in {} m of water (Miche): linear (Airy) kinematics \
+                     overstate such a wave",
+                    sea.depth
+                ),
             ));
         }
     }
@@ -134,10 +140,14 @@ pub fn warnings(case: &Case) -> Vec<String> {
         let lowest = mean.y - m.amplitude.y.abs();
         let floor = case.seabed.as_ref().map_or(sea.depth, |b| b.depth);
         if -lowest > floor * (1.0 + 1e-9) {
-            out.push(format!(
-                "{key}.amplitude = [{}, {}] m takes the pin down to y = {lowest} m, below the \
-                 sea floor at {floor} m",
-                m.amplitude.x, m.amplitude.y
+            out.push(Warning::new(
+                WarningKind::PinBelowSeaFloor,
+                format!("{key}.amplitude"),
+                format!(
+                    "{key}.amplitude = [{}, {}] m takes the pin down to y = {lowest} m, below \
+                     the sea floor at {floor} m",
+                    m.amplitude.x, m.amplitude.y
+                ),
             ));
         }
         out.extend(ramp_warning(key, m));
@@ -145,20 +155,28 @@ pub fn warnings(case: &Case) -> Vec<String> {
     let distance = (case.ends.top - case.ends.bottom).norm();
     let stretch = distance / case.riser.length - 1.0;
     if stretch > MAX_QUIET_STRETCH {
-        out.push(format!(
-            "riser.length = {} m is {:.2} % shorter than the distance between the pins, \
-             {distance:.3} m: the line starts taut, stretched beyond the yield strain of \
-             steel (about 0.2 %)",
-            case.riser.length,
-            100.0 * stretch
+        out.push(Warning::new(
+            WarningKind::StretchedBeyondYield,
+            "riser.length",
+            format!(
+                "riser.length = {} m is {:.2} % shorter than the distance between the pins, \
+                 {distance:.3} m: the line starts taut, stretched beyond the yield strain of \
+                 steel (about 0.2 %)",
+                case.riser.length,
+                100.0 * stretch
+            ),
         ));
     }
     if let Some(b) = &case.seabed {
         if b.depth < 0.99 * sea.depth {
-            out.push(format!(
-                "seabed.depth = {} m is shallower than sea.depth = {} m: the waves' kinematics \
-                 take the deeper sea",
-                b.depth, sea.depth
+            out.push(Warning::new(
+                WarningKind::ShallowSeabed,
+                "seabed.depth",
+                format!(
+                    "seabed.depth = {} m is shallower than sea.depth = {} m: the waves' \
+                     kinematics take the deeper sea",
+                    b.depth, sea.depth
+                ),
             ));
         }
     }
@@ -168,11 +186,15 @@ pub fn warnings(case: &Case) -> Vec<String> {
     {
         if let Some(p) = shortest_forcing_period(case) {
             if h > p / MIN_STEPS_PER_PERIOD {
-                out.push(format!(
-                    "simulation.time_step = {h} s takes {:.1} steps per period of the shortest \
-                     forcing ({p:.3} s): fewer than {MIN_STEPS_PER_PERIOD}, its response is not \
-                     resolved (the default step takes 40)",
-                    p / h
+                out.push(Warning::new(
+                    WarningKind::CoarseTimeStep,
+                    "simulation.time_step",
+                    format!(
+                        "simulation.time_step = {h} s takes {:.1} steps per period of the \
+                         shortest forcing ({p:.3} s): fewer than {MIN_STEPS_PER_PERIOD}, its \
+                         response is not resolved (the default step takes 40)",
+                        p / h
+                    ),
                 ));
             }
         }
@@ -206,7 +228,7 @@ pub fn largest_amplitude(case: &Case) -> f64 {
 /// Linear kinematics extrapolated above the mean water level (`waves.stretching =
 /// "none"`) where the riser reaches above it: they grow as e^{k y} between the mean
 /// level and the crests, which overstates them.
-fn extrapolated_kinematics(case: &Case) -> Option<String> {
+fn extrapolated_kinematics(case: &Case) -> Option<Warning> {
     let w = case.waves.as_ref().filter(|w| !w.is_calm())?;
     let (key, y) = [
         ("ends.top", case.ends.top.y),
@@ -215,26 +237,34 @@ fn extrapolated_kinematics(case: &Case) -> Option<String> {
     .into_iter()
     .max_by(|a, b| a.1.total_cmp(&b.1))?;
     (w.stretching == Stretching::None && y > 0.0).then(|| {
-        format!(
-            "waves.stretching = \"none\" with {key} at y = {y} m, above the mean water level: \
+        Warning::new(
+            WarningKind::ExtrapolatedKinematics,
+            "waves.stretching",
+            format!(
+                "waves.stretching = \"none\" with {key} at y = {y} m, above the mean water level: \
              between the mean level and the crests (the largest expected {:.2} m) the wave \
              kinematics are linear theory extrapolated, which grows as e^(k y) and overstates \
              them; \"wheeler\" (the default) or \"vertical\" stretching takes them to the \
              surface",
-            largest_amplitude(case)
+                largest_amplitude(case)
+            ),
         )
     })
 }
 
 /// A ramp shorter than a tenth of the motion's period starts it almost at once: an
 /// impulse the run then carries as a transient.
-fn ramp_warning(key: &str, m: &HarmonicMotion) -> Option<String> {
+fn ramp_warning(key: &str, m: &HarmonicMotion) -> Option<Warning> {
     let size = m.amplitude.norm();
     (size > 0.0 && m.ramp > 0.0 && m.ramp < 0.1 * m.period).then(|| {
-        format!(
-            "{key}.ramp = {} s is under a tenth of {key}.period = {} s: the motion starts \
-             almost at once",
-            m.ramp, m.period
+        Warning::new(
+            WarningKind::AbruptRamp,
+            format!("{key}.ramp"),
+            format!(
+                "{key}.ramp = {} s is under a tenth of {key}.period = {} s: the motion starts \
+                 almost at once",
+                m.ramp, m.period
+            ),
         )
     })
 }

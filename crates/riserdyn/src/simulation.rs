@@ -26,6 +26,7 @@ use crate::statics::{solve_statics, StaticSolution, StaticsError, StaticsOptions
 use crate::stiffness::{add_tangent, BlockSink, FreeNodes, TangentWeights, FREE_NODE_BANDWIDTH};
 use crate::vec2::Vec2;
 use crate::vessel::{carries, VesselError, VesselPath};
+use crate::warning::{Warning, WarningKind};
 use std::sync::Arc;
 
 /// Why a simulation could not start or did not finish.
@@ -192,7 +193,7 @@ pub struct Simulation {
     initial: Vec<Vec2>,
     catenary: Catenary,
     statics: Option<StaticSolution>,
-    warnings: Vec<String>,
+    warnings: Vec<Warning>,
 }
 
 /// The equations of motion of the free nodes as a first-order system.
@@ -383,11 +384,15 @@ impl MechanicalSystem for RiserOde<'_> {
 /// initial shape during a slug period. A warning, not an error: a pipe may run below the
 /// external pressure (collapse is a design check, not a limit of the model); the paper
 /// chose its inlet margin to avoid it.
-fn pressure_warning(system: &RiserSystem, initial: &[Vec2], arc_lengths: &[f64]) -> Option<String> {
+fn pressure_warning(
+    system: &RiserSystem,
+    initial: &[Vec2],
+    arc_lengths: &[f64],
+) -> Option<Warning> {
     let flow = system.flow()?;
     let (margin, j, t) = flow.least_pressure_margin(initial);
     (margin < 0.0).then(|| {
-        format!(
+        Warning::new(WarningKind::NetExternalPressure, "contents.inlet_overpressure", format!(
             "contents.inlet_overpressure = {} Pa: the internal pressure falls {:.0} Pa below the external \
              pressure at element {j} (s = {:.1} m, y = {:.1} m) at t = {t:.3} s on the initial shape; \
              the run goes on (the model holds), but the pipe would be under net external pressure there",
@@ -395,7 +400,7 @@ fn pressure_warning(system: &RiserSystem, initial: &[Vec2], arc_lengths: &[f64])
             -margin,
             0.5 * (arc_lengths[j] + arc_lengths[j + 1]),
             0.5 * (initial[j].y + initial[j + 1].y)
-        )
+        ))
     })
 }
 
@@ -454,7 +459,7 @@ fn check_inclination_limits(case: &Case, initial: &[Vec2]) -> Result<(), Simulat
 
 /// A warning when the riser hangs below the sea floor (y = −sea.depth) with no
 /// `[seabed]` to hold it: the model lets it pass through, which is rarely meant.
-fn below_sea_floor_warning(case: &Case, initial: &[Vec2], arc_lengths: &[f64]) -> Option<String> {
+fn below_sea_floor_warning(case: &Case, initial: &[Vec2], arc_lengths: &[f64]) -> Option<Warning> {
     if case.seabed.is_some() {
         return None;
     }
@@ -464,13 +469,17 @@ fn below_sea_floor_warning(case: &Case, initial: &[Vec2], arc_lengths: &[f64]) -
         .enumerate()
         .min_by(|a, b| a.1.y.total_cmp(&b.1.y))?;
     (lowest.y < floor - 1e-6).then(|| {
-        format!(
-            "the riser hangs {:.1} m below the sea floor (sea.depth = {} m) at node {i} \
+        Warning::new(
+            WarningKind::BelowSeaFloor,
+            "riser.length",
+            format!(
+                "the riser hangs {:.1} m below the sea floor (sea.depth = {} m) at node {i} \
              (s = {:.1} m) with no [seabed] to hold it: add a [seabed] section for contact, \
              or shorten riser.length",
-            floor - lowest.y,
-            case.sea.depth,
-            arc_lengths[i]
+                floor - lowest.y,
+                case.sea.depth,
+                arc_lengths[i]
+            ),
         )
     })
 }
@@ -481,7 +490,7 @@ fn below_sea_floor_warning(case: &Case, initial: &[Vec2], arc_lengths: &[f64]) -
 /// "Natural modes"; docs/model.md, "Natural modes"). The paper's own riser (17.5 m elements,
 /// 2.44-10.5 m slugs) is such a case. The warning names what would resolve it: the
 /// element count of a uniform mesh, or the sections whose elements are too long.
-fn resolution_warning(case: &Case) -> Option<String> {
+fn resolution_warning(case: &Case) -> Option<Warning> {
     let Contents::Slug { model, .. } = &case.contents else {
         return None;
     };
@@ -513,9 +522,14 @@ fn resolution_warning(case: &Case) -> Option<String> {
                 )
             }
         };
-        format!(
-            "{key} = {shortest} m is shorter than two elements (the longest element is \
-             {longest:.2} m): the riser sees the density wave aliased, not resolved; {remedy}"
+        Warning::new(
+            WarningKind::AliasedSlugs,
+            key,
+            format!(
+                "{key} = {shortest} m is shorter than two elements (the longest element is \
+                 {longest:.2} m): the riser sees the density wave aliased, not resolved; \
+                 {remedy}"
+            ),
         )
     })
 }
@@ -746,7 +760,7 @@ impl Simulation {
     }
 
     /// Conditions worth a user's attention that do not stop the run.
-    pub fn warnings(&self) -> &[String] {
+    pub fn warnings(&self) -> &[Warning] {
         &self.warnings
     }
 

@@ -8,6 +8,7 @@ use common::{paper_case, slug, steady};
 use riserdyn::assembly::{RiserSystem, Workspace};
 use riserdyn::model::*;
 use riserdyn::output::{RecordError, Recorder, Sample};
+use riserdyn::warning::WarningKind;
 use riserdyn::{Simulation, Vec2};
 
 const G: f64 = 9.81;
@@ -289,7 +290,7 @@ fn slugs_shorter_than_two_elements_give_a_resolution_warning() {
             .unwrap()
             .warnings()
             .iter()
-            .any(|w| w.contains("aliased"))
+            .any(|w| w.kind == WarningKind::AliasedSlugs && w.key == "contents.slug_wavelength")
     };
     assert!(warned(&case), "5.12 m slugs on 17.5 m elements");
     case.contents = slug(40.0);
@@ -309,11 +310,12 @@ fn slugs_shorter_than_two_elements_give_a_resolution_warning() {
     let w = sim
         .warnings()
         .iter()
-        .find(|w| w.contains("aliased"))
+        .find(|w| w.kind == WarningKind::AliasedSlugs)
         .expect("warned");
-    assert!(w.contains("the longest element is 20.00 m"), "{w}");
+    assert!(w.message.contains("the longest element is 20.00 m"), "{w}");
     assert!(
-        w.contains("element_length <= 5.25 m in riser.sections[0], riser.sections[2]"),
+        w.message
+            .contains("element_length <= 5.25 m in riser.sections[0], riser.sections[2]"),
         "{w}"
     );
     case.riser.mesh = Mesh::Sections(vec![section(1400.0, 5.0)]);
@@ -327,8 +329,8 @@ fn an_inlet_pressure_below_the_sea_gives_a_warning_naming_the_place() {
     let pressure = |sim: &Simulation| {
         sim.warnings()
             .iter()
-            .filter(|w| w.contains("inlet_overpressure"))
-            .cloned()
+            .filter(|w| w.kind == WarningKind::NetExternalPressure)
+            .map(|w| w.message.clone())
             .collect::<Vec<_>>()
     };
     assert!(

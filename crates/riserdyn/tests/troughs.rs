@@ -6,6 +6,7 @@ mod common;
 use common::paper_case;
 use riserdyn::model::*;
 use riserdyn::plausibility::{largest_amplitude, warnings};
+use riserdyn::warning::WarningKind;
 
 #[test]
 fn the_largest_amplitude_of_a_sea_follows_rayleigh_and_unstretched_kinematics_above_the_water_are_warned_of(
@@ -43,14 +44,14 @@ fn the_largest_amplitude_of_a_sea_follows_rayleigh_and_unstretched_kinematics_ab
     let extrapolated = |c: &Case| {
         warnings(c)
             .iter()
-            .any(|w| w.contains("linear theory extrapolated"))
+            .any(|w| w.kind == WarningKind::ExtrapolatedKinematics && w.key == "waves.stretching")
     };
     // The top pin below the mean level: nothing of the riser is above it.
     assert!(!extrapolated(&case));
     // Above it, with no stretching: warned of, with the largest expected crest.
     case.ends.top.y = 2.0;
     assert!(extrapolated(&case));
-    assert!(warnings(&case).iter().any(|w| w.contains("3.72 m")));
+    assert!(warnings(&case).iter().any(|w| w.message.contains("3.72 m")));
     // Stretched: not.
     if let Some(w) = &mut case.waves {
         w.stretching = Stretching::Wheeler;

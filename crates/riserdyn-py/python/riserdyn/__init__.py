@@ -37,7 +37,8 @@ class Results:
       and `long_name` attributes of fields.nc (needs xarray).
     - `dataframe()`: the time series as a pandas DataFrame indexed by time (needs pandas).
     - `status` ("completed", "interrupted", "failed"), `end_time` (s), `steps`,
-      `force_evaluations`, `newton_iterations`, `factorizations`, `warnings`.
+      `force_evaluations`, `newton_iterations`, `factorizations`, `warnings` (dicts of
+      `kind`, the `key` it concerns and `message`).
     """
 
     def __init__(self, raw: Dict[str, Any]):

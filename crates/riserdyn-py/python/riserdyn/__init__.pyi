@@ -46,7 +46,7 @@ class Results:
     force_evaluations: int
     newton_iterations: int
     factorizations: int
-    warnings: List[str]
+    warnings: List[Dict[str, str]]
     case_name: str
     @property
     def time(self) -> np.ndarray: ...
