@@ -102,6 +102,13 @@ impl Morison {
     }
 }
 
+/// Whether a node at elevation `y` (m) is at or under the surface `eta` (m); a NaN
+/// elevation (a diverged state) counts as under, so that it reaches the loads as NaN.
+#[inline]
+pub(crate) fn under_water(y: f64, eta: f64) -> bool {
+    y <= eta || y.is_nan()
+}
+
 /// The nodes whose nodal loads an evaluation assembles.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Nodes {
@@ -371,6 +378,34 @@ impl RiserSystem {
         wet_fraction(h_i, midpoint_height(h_i, h_k))
     }
 
+    /// For node `i` when the surface may cut its half elements: the wet fractions of its
+    /// halves of the elements below and above it (1 for a missing one, which has no
+    /// length), and its weight (N): the submerged weight, and what the dry length adds,
+    /// m_s g − ρ_w g A_e per metre of wet length and m_s g per metre of dry length
+    /// (with λ = 1, [`Self::set_dry_weight_factor`]). Kept out of the force loop, which
+    /// takes the fully wet path but near the surface.
+    #[inline(never)]
+    fn partly_wet_node(&self, pos: &[Vec2], surface: &[f64], i: usize) -> (f64, f64, f64) {
+        let n = self.elements();
+        let wet = |j: usize| self.half_element_wet_fraction(pos, surface, i, j);
+        let (below, above) = (
+            if i > 0 { wet(i - 1) } else { 1.0 },
+            if i < n { wet(i) } else { 1.0 },
+        );
+        let l0 = &self.unstretched;
+        let wet_length = 0.5
+            * (if i > 0 { below * l0[i - 1] } else { 0.0 }
+                + if i < n { above * l0[i] } else { 0.0 });
+        let trib = self.tributary[i];
+        let weight = if below == 1.0 && above == 1.0 {
+            self.weight_per_length * trib
+        } else {
+            self.weight_per_length * trib
+                + self.buoyancy_lost_per_dry_length() * (trib - wet_length)
+        };
+        (below, above, weight)
+    }
+
     /// The pressure and momentum terms' contents-independent part at elevation `y`:
     /// p_e A_e, N.
     pub fn external_pressure_force(&self, y: f64) -> f64 {
@@ -558,33 +593,21 @@ impl RiserSystem {
             );
         }
         let surface = &ws.surface[..=n];
+        // Every node whose water was evaluated under the surface: so is every half
+        // element whose loads are assembled (the usual case, one pass of compares).
+        let submerged = nodes.water(n).iter().all(|r| {
+            pos[r.clone()]
+                .iter()
+                .zip(&surface[r.clone()])
+                .all(|(p, eta)| under_water(p.y, *eta))
+        });
         // Range by range: a flattened iterator costs a branch per node.
         for i in nodes.loads(n).into_iter().flatten() {
             let (u_w, a_w) = ws.water[i];
-            // The wet fractions of the node's halves of its elements (1 for a missing
-            // one, which has no length).
-            let wet = |j: usize| self.half_element_wet_fraction(pos, surface, i, j);
-            let (wet_below, wet_above) = (
-                if i > 0 { wet(i - 1) } else { 1.0 },
-                if i < n { wet(i) } else { 1.0 },
-            );
-            let weight = if wet_below == 1.0 && wet_above == 1.0 {
-                self.weight_per_length * tributary[i]
+            let (wet_below, wet_above, weight) = if submerged {
+                (1.0, 1.0, self.weight_per_length * tributary[i])
             } else {
-                let wet_length = 0.5
-                    * (if i > 0 {
-                        wet_below * unstretched[i - 1]
-                    } else {
-                        0.0
-                    } + if i < n {
-                        wet_above * unstretched[i]
-                    } else {
-                        0.0
-                    });
-                // The submerged weight, and what the dry length adds: m_s g − ρ_w g A_e
-                // per metre of wet length, m_s g per metre of dry length (λ = 1).
-                self.weight_per_length * tributary[i]
-                    + self.buoyancy_lost_per_dry_length() * (tributary[i] - wet_length)
+                self.partly_wet_node(pos, surface, i)
             };
             let mut f = Vec2::new(0.0, -weight);
             let m = node_mass[i];

@@ -175,6 +175,11 @@ pub fn add_tangent(
             }
         }
     }
+    // Every node under the surface: no half element is cut (the usual case).
+    let submerged = pos
+        .iter()
+        .zip(&ws.surface)
+        .all(|(p, eta)| crate::assembly::under_water(p.y, *eta));
     if cw != 0.0 && r.drag_coefficient > 0.0 {
         for (i, (water, v)) in ws.water.iter().zip(vel).enumerate() {
             let relative = water.0 - *v;
@@ -186,7 +191,11 @@ pub fn add_tangent(
                 .zip(&ws.tangent[adjacent.clone()])
                 .zip(&l0[adjacent])
             {
-                let wet = system.half_element_wet_fraction(pos, &ws.surface, i, j);
+                let wet = if submerged {
+                    1.0
+                } else {
+                    system.half_element_wet_fraction(pos, &ws.surface, i, j)
+                };
                 let per_length =
                     drag_tangent(rho_w, r.drag_coefficient, r.outer_diameter, relative, *t);
                 c = plus(c, scale(per_length, 0.5 * l * wet));
@@ -194,7 +203,7 @@ pub fn add_tangent(
             sink.add_block(i, i, scale(c, cw));
         }
     }
-    if kw != 0.0 {
+    if kw != 0.0 && !submerged {
         // F_y,i = b (l_j / 2) f(h_i, (h_i + h_k) / 2) for node i's half of element j
         // (other node k), h = y − η: −∂F_y,i/∂y_i and −∂F_y,i/∂y_k.
         let b = system.buoyancy_lost_per_dry_length();

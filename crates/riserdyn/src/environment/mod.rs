@@ -119,28 +119,42 @@ impl Environment {
         match &self.wave {
             Some(Wave::Irregular(w)) => {
                 w.node_kinematics(t, pos, nodes.clone(), cache, out, surface);
-                if let Some(c) = &self.current {
-                    for ((o, p), eta) in out[nodes.clone()]
-                        .iter_mut()
-                        .zip(&pos[nodes.clone()])
-                        .zip(&surface[nodes])
-                    {
-                        o.0.x += current_velocity(c, below_surface(p.y, *eta));
-                    }
-                }
+                self.add_current(pos, nodes, out, surface);
             }
-            _ => {
-                let water = self.at_time(t);
-                for ((o, s), p) in out[nodes.clone()]
-                    .iter_mut()
-                    .zip(&mut surface[nodes.clone()])
-                    .zip(&pos[nodes])
-                {
-                    let w = water.water(*p);
-                    *o = (w.velocity, w.acceleration);
-                    *s = w.surface;
-                }
+            Some(Wave::Regular(w)) => {
+                w.at_time(t).fill(
+                    &pos[nodes.clone()],
+                    &mut out[nodes.clone()],
+                    &mut surface[nodes.clone()],
+                );
+                self.add_current(pos, nodes, out, surface);
             }
+            None => {
+                out[nodes.clone()].fill((Vec2::ZERO, Vec2::ZERO));
+                surface[nodes.clone()].fill(0.0);
+                self.add_current(pos, nodes, out, surface);
+            }
+        }
+    }
+}
+
+impl Environment {
+    /// Adds the current's velocity at each node of `nodes` (at its elevation, or the
+    /// surface's above it) to `out`.
+    fn add_current(
+        &self,
+        pos: &[Vec2],
+        nodes: std::ops::Range<usize>,
+        out: &mut [(Vec2, Vec2)],
+        surface: &[f64],
+    ) {
+        let Some(c) = &self.current else { return };
+        for ((o, p), eta) in out[nodes.clone()]
+            .iter_mut()
+            .zip(&pos[nodes.clone()])
+            .zip(&surface[nodes])
+        {
+            o.0.x += current_velocity(c, below_surface(p.y, *eta));
         }
     }
 }

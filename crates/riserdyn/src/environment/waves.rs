@@ -264,10 +264,42 @@ impl WaveAtTime<'_> {
     /// acceleration (m/s²) there by the wave's stretching ([`kinematics_elevation`]).
     #[inline]
     pub fn water(&self, p: Vec2) -> (f64, Vec2, Vec2) {
+        self.water_by(p, self.wave.stretching)
+    }
+
+    /// As [`water`](Self::water) for every point of `pos` (m): the kinematics into
+    /// `out`, the surface elevation into `surface`. The stretching is chosen once for
+    /// the loop, whose body is then free of the others' arithmetic (Wheeler's division
+    /// had cost every node of an unstretched wave 10 %).
+    pub fn fill(&self, pos: &[Vec2], out: &mut [(Vec2, Vec2)], surface: &mut [f64]) {
+        match self.wave.stretching {
+            Stretching::Wheeler => self.fill_by(pos, out, surface, Stretching::Wheeler),
+            Stretching::Vertical => self.fill_by(pos, out, surface, Stretching::Vertical),
+            Stretching::None => self.fill_by(pos, out, surface, Stretching::None),
+        }
+    }
+
+    #[inline(always)]
+    fn fill_by(
+        &self,
+        pos: &[Vec2],
+        out: &mut [(Vec2, Vec2)],
+        surface: &mut [f64],
+        stretching: Stretching,
+    ) {
+        for ((o, s), p) in out.iter_mut().zip(surface.iter_mut()).zip(pos) {
+            let (eta, u, a) = self.water_by(*p, stretching);
+            *o = (u, a);
+            *s = eta;
+        }
+    }
+
+    #[inline(always)]
+    fn water_by(&self, p: Vec2, stretching: Stretching) -> (f64, Vec2, Vec2) {
         let w = self.wave;
         let phase = self.phase(p.x);
         let eta = self.ramp * w.amplitude * phase.1;
-        let y = kinematics_elevation(w.stretching, p.y, eta, w.sea_depth);
+        let y = kinematics_elevation(stretching, p.y, eta, w.sea_depth);
         let (u, a) = self.at_elevation(y, phase);
         (eta, u, a)
     }
