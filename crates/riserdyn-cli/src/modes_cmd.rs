@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use riserdyn::modes::{modes_up_to, natural_modes, slug_participation, Modes, Participation};
-use riserdyn::statics::{solve_statics, StaticSolution, StaticsOptions};
+use riserdyn::statics::StaticSolution;
 use riserdyn::{Simulation, Vec2};
 use riserdyn_io::case::LoadedCase;
 use serde_json::json;
@@ -32,15 +32,7 @@ const PARTICIPATION_SPAN: f64 = 2.0;
 /// The static equilibrium of `sim`: its own when it starts from it, else solved from
 /// the catenary.
 pub fn static_state(sim: &Simulation) -> Result<StaticSolution, String> {
-    match sim.statics() {
-        Some(s) => Ok(s.clone()),
-        None => solve_statics(
-            sim.case(),
-            &sim.catenary().nodes(&sim.arc_lengths()),
-            StaticsOptions::default(),
-        )
-        .map_err(|e| e.to_string()),
-    }
+    sim.static_state().map_err(|e| e.to_string())
 }
 
 /// Statics ([`static_state`]), then the lowest `count` modes; the participation ranking uses every mode

@@ -375,10 +375,14 @@ fn results_dict<'py>(
     }
     d.set_item("fields", fields)?;
     d.set_item("field_attributes", attributes)?;
-    let s = &layout.arc_length_node;
-    let mid: Vec<f64> = s.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
-    d.set_item("arc_length_node", s.clone().into_pyarray(py))?;
-    d.set_item("arc_length_element", mid.into_pyarray(py))?;
+    d.set_item(
+        "arc_length_node",
+        layout.arc_length_node.clone().into_pyarray(py),
+    )?;
+    d.set_item(
+        "arc_length_element",
+        layout.arc_length_element().into_pyarray(py),
+    )?;
     d.set_item("case_name", &layout.case_name)?;
     let (status, report, error) = match outcome {
         Ok(r) => ("completed", r, None),
@@ -416,15 +420,9 @@ fn results_dict<'py>(
 /// solved from its catenary.
 fn static_state(case: &Case) -> PyResult<(Simulation, riserdyn::statics::StaticSolution)> {
     let sim = Simulation::new(&case.loaded.case).map_err(|e| CaseError::new_err(e.to_string()))?;
-    let statics = match sim.statics() {
-        Some(s) => s.clone(),
-        None => riserdyn::statics::solve_statics(
-            sim.case(),
-            &sim.catenary().nodes(&sim.arc_lengths()),
-            riserdyn::statics::StaticsOptions::default(),
-        )
-        .map_err(|e| SimulationError::new_err(e.to_string()))?,
-    };
+    let statics = sim
+        .static_state()
+        .map_err(|e| SimulationError::new_err(e.to_string()))?;
     Ok((sim, statics))
 }
 

@@ -785,6 +785,19 @@ impl Simulation {
         self.statics.as_ref()
     }
 
+    /// The case's static equilibrium: the one the run starts from, or (a catenary
+    /// start) solved from the catenary.
+    pub fn static_state(&self) -> Result<StaticSolution, StaticsError> {
+        match &self.statics {
+            Some(s) => Ok(s.clone()),
+            None => solve_statics(
+                &self.case,
+                &self.catenary.nodes(&self.arc_lengths()),
+                StaticsOptions::default(),
+            ),
+        }
+    }
+
     /// Initial node positions, m.
     pub fn initial_positions(&self) -> &[Vec2] {
         &self.initial

@@ -63,6 +63,14 @@ pub struct ResultsLayout {
 }
 
 impl ResultsLayout {
+    /// Unstretched arc length of each element's midpoint from the lower pin (N), m.
+    pub fn arc_length_element(&self) -> Vec<f64> {
+        self.arc_length_node
+            .windows(2)
+            .map(|w| 0.5 * (w[0] + w[1]))
+            .collect()
+    }
+
     /// Bytes the run's files will take on disk (within a few kB: headers, summary),
     /// `fields.nc` included or not.
     pub fn estimated_bytes(&self, with_fields: bool) -> u64 {

@@ -330,7 +330,7 @@ impl FieldsNetcdf {
         let out = SharedFile(Rc::new(RefCell::new(Shared { file, error: None })));
 
         let s = &layout.arc_length_node;
-        let mid: Vec<f64> = s.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
+        let mid = layout.arc_length_element();
         let header_end = {
             let mut w =
                 FileWriter::open_seek_write(&temp_path.to_string_lossy(), Box::new(out.clone()))
