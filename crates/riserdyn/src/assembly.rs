@@ -86,7 +86,7 @@ impl Morison {
         f: &mut Vec2,
         mass: &mut Sym2,
     ) {
-        let drag = drag_per_length(self.rho, self.cd, self.d_e, normal_component(relative, tj));
+        let drag = drag_per_length(self.rho, self.cd, self.d_e, relative, tj);
         let inertia = inertia_per_length(self.rho, self.ca, self.a_e, normal_component(a_w, tj))
             + axial_froude_krylov_per_length(self.rho, self.a_e, self.nu, a_w, tj);
         let wet_length = half * wet;

@@ -212,16 +212,73 @@ impl BandLu {
     /// The solve without interchanges: row i of L holds columns i − kl .. i and row i of
     /// U columns i ..= i + ku, each contiguous.
     fn solve_unpivoted(&self, b: &mut [f64]) {
-        let (n, kl, ku) = (self.m.n, self.m.kl, self.m.ku);
+        match (self.m.kl, self.m.ku) {
+            (5, 5) => self.solve_unpivoted_5(b),
+            _ => self.solve_unpivoted_any(b),
+        }
+    }
+
+    /// [`solve_unpivoted`](Self::solve_unpivoted) for kl = ku = 5 (the riser's): the
+    /// rows away from the ends, whose band lies wholly inside the matrix, with the five
+    /// unknowns solved last held in locals (registers), not read back from `b` right
+    /// after being stored (which stalls store-to-load forwarding when the compiler
+    /// vectorises the loads); the ends as in the general solve. The same operations in
+    /// the same order: the same result to the bit.
+    fn solve_unpivoted_5(&self, b: &mut [f64]) {
+        const K: usize = 5;
+        let n = self.m.n;
+        if n <= 2 * K {
+            return self.solve_unpivoted_any(b);
+        }
         let w = self.m.width();
         let a = &self.m.a;
-        for i in 1..n {
+        let b = &mut b[..n];
+        self.forward_rows(b, 1..K);
+        let (mut x0, mut x1, mut x2, mut x3, mut x4) = (b[0], b[1], b[2], b[3], b[4]);
+        for (bi, row) in b[K..].iter_mut().zip(a[K * w..].chunks_exact(w)) {
+            // Columns i − 5 ..= i − 1.
+            let s = 0.0 + row[0] * x0 + row[1] * x1 + row[2] * x2 + row[3] * x3;
+            let xi = (*bi - s) - row[4] * x4;
+            *bi = xi;
+            (x0, x1, x2, x3, x4) = (x1, x2, x3, x4, xi);
+        }
+        self.back_rows(b, K, (n - K..n).rev());
+        let (mut x1, mut x2, mut x3, mut x4, mut x5) =
+            (b[n - 5], b[n - 4], b[n - 3], b[n - 2], b[n - 1]);
+        let rows = a[..(n - K) * w].chunks_exact(w);
+        for ((bi, row), inv) in b[..n - K]
+            .iter_mut()
+            .zip(rows)
+            .zip(&self.inverse_diagonal[..n - K])
+            .rev()
+        {
+            // Columns i + 1 ..= i + 5, from K + 1 in the row's storage.
+            let u = &row[K + 1..2 * K + 1];
+            let s = 0.0 + u[1] * x2 + u[2] * x3 + u[3] * x4 + u[4] * x5;
+            let xi = (inv * *bi - s) - u[0] * x1;
+            *bi = xi;
+            (x1, x2, x3, x4, x5) = (xi, x1, x2, x3, x4);
+        }
+    }
+
+    /// The solve without interchanges for any bandwidths.
+    fn solve_unpivoted_any(&self, b: &mut [f64]) {
+        self.forward_rows(b, 1..self.m.n);
+        self.back_substitute(b, self.m.ku);
+    }
+
+    /// Forward substitution with L (unit diagonal, no interchanges) on rows `rows`,
+    /// each row's earlier unknowns already solved.
+    fn forward_rows(&self, b: &mut [f64], rows: std::ops::Range<usize>) {
+        let kl = self.m.kl;
+        let w = self.m.width();
+        let a = &self.m.a;
+        for i in rows {
             let first = i.saturating_sub(kl);
             let row = &a[i * w + kl - (i - first)..i * w + kl];
             let (near, far) = row.split_last().expect("i ≥ 1");
             b[i] = substitute(b[i], (*near, b[i - 1]), far.iter().zip(&b[first..i - 1]));
         }
-        self.back_substitute(b, ku);
     }
 
     /// The solve with the row interchanges of partial pivoting (LAPACK's `dgbtrs`).
@@ -248,12 +305,20 @@ impl BandLu {
     /// Solves U x = b in place, U with `upper` super-diagonals, its rows scaled by
     /// 1 / U_ii (row i holds columns i + 1 ..= i + upper contiguously from i w + kl + 1).
     fn back_substitute(&self, b: &mut [f64], upper: usize) {
+        self.back_rows(b, upper, (0..self.m.n).rev());
+    }
+
+    /// Back substitution with U on rows `rows` (descending), each row's later unknowns
+    /// already solved.
+    fn back_rows(&self, b: &mut [f64], upper: usize, rows: impl Iterator<Item = usize>) {
         let (n, kl) = (self.m.n, self.m.kl);
         let w = self.m.width();
         let a = &self.m.a;
-        let x = self.inverse_diagonal[n - 1] * b[n - 1];
-        b[n - 1] = x;
-        for i in (0..n - 1).rev() {
+        for i in rows {
+            if i == n - 1 {
+                b[i] *= self.inverse_diagonal[i];
+                continue;
+            }
             let last = (i + upper).min(n - 1);
             let row = &a[i * w + kl + 1..=i * w + kl + (last - i)];
             let (near, far) = row.split_first().expect("i < n − 1");
@@ -306,6 +371,8 @@ mod tests {
             (7, 2, 1, 0.0),
             (40, 5, 5, 0.01),
             (40, 5, 5, 3.0),
+            (10, 5, 5, 3.0),
+            (11, 5, 5, 3.0),
         ] {
             let m = sample(n, kl, ku, d);
             let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin() + 0.5).collect();
@@ -317,9 +384,18 @@ mod tests {
             if n == 40 {
                 assert_eq!(lu.interchanged, d < 0.1, "kl {kl} ku {ku} d {d}");
             }
+            let mut general = b.clone();
             lu.solve_in_place(&mut b);
             let err = max_difference(&x, &b);
             assert!(err < 1e-10, "n {n} kl {kl} ku {ku}: {err}");
+            // The fixed-bandwidth solve (kl = ku = 5) is the general one to the bit.
+            if !lu.interchanged {
+                lu.solve_unpivoted_any(&mut general);
+                assert!(general
+                    .iter()
+                    .zip(&b)
+                    .all(|(g, b)| g.to_bits() == b.to_bits()));
+            }
             // The dense solver of faer agrees.
             let dense = faer::Mat::from_fn(n, n, |i, j| m.get(i, j));
             let mut rhs = vec![0.0; n];

@@ -411,7 +411,9 @@ fn shoot(
 ) -> Option<Vec2> {
     // Slope d(x, y)/ds at s, local elevation y, vertical tension v.
     let slope = |s: f64, y: f64, v: f64| -> Option<Vec2> {
-        let tension = t.h.hypot(v);
+        // sqrt rather than hypot: tensions never approach overflow, and hypot's
+        // scaling made it most of the start-up's cost (15,000 calls a shot).
+        let tension = (t.h * t.h + v * v).sqrt();
         let eps = (p.strain)(s, p.bottom.y + y, tension);
         (eps.is_finite() && eps > -1.0).then(|| Vec2::new(t.h, v) * ((1.0 + eps) / tension))
     };

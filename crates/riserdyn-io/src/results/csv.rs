@@ -36,17 +36,20 @@ pub const COLUMNS: [&str; 10] = [
 pub const UNITS: [&str; 10] = ["s", "N", "N", "N", "N", "N", "N", "N", "N", "m"];
 
 /// Appends `x` in the shortest form that parses back to the same `f64`: plain decimal
-/// (`{}`) for 0 and 1e-5 <= |x| < 1e16, exponent form (`{:e}`, e.g. `1.5e-7`)
-/// outside that range, where `{}` would print long runs of zeros. Non-finite values
-/// print as `NaN`, `inf`, `-inf`.
+/// (as `{}` prints it) for 0 and 1e-5 <= |x| < 1e16, exponent form (as `{:e}`, e.g.
+/// `1.5e-7`) outside that range, where `{}` would print long runs of zeros. Non-finite
+/// values print as `NaN`, `inf`, `-inf`. The digits come from Ryū (the `ryu` crate),
+/// whose layout is that of `{}` and `{:e}` but for a trailing `.0` on whole numbers,
+/// dropped here; where two shortest forms exist it may pick the other last digit.
 pub fn format_f64(out: &mut String, x: f64) {
-    let a = x.abs();
-    // `write!` into a String cannot fail.
-    if x == 0.0 || !x.is_finite() || (1e-5..1e16).contains(&a) {
+    if !x.is_finite() {
+        // `write!` into a String cannot fail.
         let _ = write!(out, "{x}");
-    } else {
-        let _ = write!(out, "{x:e}");
+        return;
     }
+    let mut buffer = ryu::Buffer::new();
+    let s = buffer.format_finite(x);
+    out.push_str(s.strip_suffix(".0").unwrap_or(s));
 }
 
 /// The values of one row, in the order of [`COLUMNS`] (the sample must have at least
@@ -172,6 +175,51 @@ mod tests {
             let y: f64 = s.parse().unwrap();
             assert_eq!(x.to_bits(), y.to_bits(), "{x:e} -> {s}");
             assert!(s.len() <= 24, "{s}");
+        }
+        // The layout of core's `{}` / `{:e}` (the rule above), over values spread
+        // across the whole range, whole numbers and the switch points included.
+        let core = |x: f64| {
+            if x == 0.0 || !x.is_finite() || (1e-5..1e16).contains(&x.abs()) {
+                format!("{x}")
+            } else {
+                format!("{x:e}")
+            }
+        };
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut samples: Vec<f64> = xs.to_vec();
+        samples.extend([
+            f64::NAN,
+            f64::INFINITY,
+            -f64::INFINITY,
+            1e15,
+            9999999999999998.0,
+            1e-4,
+            12.0,
+        ]);
+        for _ in 0..200_000 {
+            // xorshift64*: bit patterns of every exponent, and small whole numbers.
+            state ^= state >> 12;
+            state ^= state << 25;
+            state ^= state >> 27;
+            let bits = state.wrapping_mul(0x2545_f491_4f6c_dd1d);
+            samples.push(f64::from_bits(bits));
+            samples.push((bits % 100_000) as f64 - 50_000.0);
+            samples.push(f64::from_bits(bits >> 12 | 0x3f00_0000_0000_0000));
+        }
+        for x in samples {
+            let mut s = String::new();
+            format_f64(&mut s, x);
+            let c = core(x);
+            // Same value and layout, as short; the last digit may differ where two
+            // shortest forms exist (Ryū and core break that tie differently).
+            let y: f64 = s.parse().unwrap();
+            assert!(
+                x.to_bits() == y.to_bits() || x.is_nan() && y.is_nan(),
+                "{x:e} -> {s}"
+            );
+            assert_eq!(s.contains('e'), c.contains('e'), "{s} against {c}");
+            assert_eq!(s.contains('.'), c.contains('.'), "{s} against {c}");
+            assert!(s.len() <= c.len(), "{s} against {c}");
         }
         let mut s = String::new();
         format_f64(&mut s, 1e-7);

@@ -244,7 +244,8 @@ impl GeneralizedAlpha {
         // Step ends sit on the grid start + k h; an output within 1e-9 h of one is taken there.
         while self.now.t < t_end - 1e-9 * h {
             let next = self.start + (self.nominal_steps + 1) as f64 * h;
-            self.previous.clone_from(&self.now);
+            // The step's start becomes `previous`; `now` is overwritten by the step.
+            std::mem::swap(&mut self.previous, &mut self.now);
             self.advance_halving(sys, next, 0)?;
             self.nominal_steps += 1;
             self.stats.steps += 1;
@@ -261,12 +262,18 @@ impl GeneralizedAlpha {
         t_next: f64,
         depth: u32,
     ) -> Result<(), IntegrationError> {
-        // The step's start: at depth 0 `previous` holds it already.
+        // The step's start: at depth 0 `previous` holds it already (and `now` the step
+        // before it); a half step starts at `now`, kept in `saved`.
         if depth > 0 {
             self.saved.clone_from(&self.now);
         }
-        let h = t_next - self.now.t;
-        match self.try_step(sys, h) {
+        let start_t = if depth == 0 {
+            self.previous.t
+        } else {
+            self.saved.t
+        };
+        let h = t_next - start_t;
+        match self.try_step(sys, h, depth == 0) {
             Ok(()) => {
                 let start = if depth == 0 {
                     &self.previous
@@ -308,26 +315,40 @@ impl GeneralizedAlpha {
         }
     }
 
-    /// One step of size `h` from `now`, which it overwrites (also on failure).
-    fn try_step(&mut self, sys: &mut dyn MechanicalSystem, h: f64) -> Result<(), StepFailure> {
+    /// One step of size `h` into `now` (overwritten, also on failure) from `previous`
+    /// (`from_previous`) or `saved`.
+    fn try_step(
+        &mut self,
+        sys: &mut dyn MechanicalSystem,
+        h: f64,
+        from_previous: bool,
+    ) -> Result<(), StepFailure> {
         let c = self.coefficients;
         let (bp, gp) = c.primed();
+        let start = if from_previous {
+            &self.previous
+        } else {
+            &self.saved
+        };
         let p = &mut self.now;
         // Predictor: the end acceleration extrapolated from the last step's rate of
         // change (zero on the first step).
-        let t = p.t + h;
+        let t = start.t + h;
         let inv_m = 1.0 / (1.0 - c.alpha_m);
-        for ((((x, v), a), acc), &jerk) in
+        for (((((((x, v), a), acc), &x0), &v0), &a0), (&acc0, &jerk)) in
             p.x.iter_mut()
                 .zip(&mut p.v)
                 .zip(&mut p.a)
                 .zip(&mut p.acc)
-                .zip(&p.jerk)
+                .zip(&start.x)
+                .zip(&start.v)
+                .zip(&start.a)
+                .zip(start.acc.iter().zip(&start.jerk))
         {
-            let acc_new = *acc + h * jerk;
-            let a_new = (c.alpha_f * *acc - c.alpha_m * *a + (1.0 - c.alpha_f) * acc_new) * inv_m;
-            *x += h * *v + h * h * ((0.5 - c.beta) * *a + c.beta * a_new);
-            *v += h * ((1.0 - c.gamma) * *a + c.gamma * a_new);
+            let acc_new = acc0 + h * jerk;
+            let a_new = (c.alpha_f * acc0 - c.alpha_m * a0 + (1.0 - c.alpha_f) * acc_new) * inv_m;
+            *x = x0 + (h * v0 + h * h * ((0.5 - c.beta) * a0 + c.beta * a_new));
+            *v = v0 + h * ((1.0 - c.gamma) * a0 + c.gamma * a_new);
             *a = a_new;
             *acc = acc_new;
         }

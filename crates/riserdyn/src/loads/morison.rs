@@ -10,15 +10,21 @@ pub fn normal_component(v: Vec2, t: Vec2) -> Vec2 {
     v - t * v.dot(t)
 }
 
-/// Normal drag per unit length, N/m: ½ ρ_w C_d D_e |u_n| u_n, with `relative_normal`
-/// the normal velocity of the water relative to the pipe (m/s).
+/// Normal drag per unit length, N/m: ½ ρ_w C_d D_e |u_n| u_n (paper eq. 13), with
+/// `relative` the velocity of the water relative to the pipe (m/s) and `tangent` the
+/// pipe's unit tangent. In 2-D the normal relative velocity is u_n = w n with
+/// n = t⊥ and w = (u − v)·n, so the drag is k |w| w n (k = ½ ρ_w C_d D_e): no square
+/// root.
 pub fn drag_per_length(
     water_density: f64,
     drag_coefficient: f64,
     diameter: f64,
-    relative_normal: Vec2,
+    relative: Vec2,
+    tangent: Vec2,
 ) -> Vec2 {
-    relative_normal * (0.5 * water_density * drag_coefficient * diameter * relative_normal.norm())
+    let n = tangent.perp();
+    let w = relative.dot(n);
+    n * (0.5 * water_density * drag_coefficient * diameter * w.abs() * w)
 }
 
 /// Damping matrix of the normal drag per unit length, N s/m²: −∂/∂v of
@@ -94,7 +100,7 @@ mod tests {
     #[test]
     fn drag_tangent_is_the_derivative_of_the_drag() {
         let (t, u) = (Vec2::new(0.6, 0.8), Vec2::new(0.7, -0.2));
-        let drag = |v: Vec2| drag_per_length(1024.0, 1.1, 0.4, normal_component(u - v, t));
+        let drag = |v: Vec2| drag_per_length(1024.0, 1.1, 0.4, u - v, t);
         let v = Vec2::new(0.1, 0.3);
         let c = drag_tangent(1024.0, 1.1, 0.4, u - v, t);
         let h = 1e-6;
@@ -111,13 +117,15 @@ mod tests {
     fn drag_is_normal_and_quadratic() {
         let t = Vec2::new(0.6, 0.8);
         let u = Vec2::new(1.0, 0.0);
-        let un = normal_component(u, t);
-        assert!(un.dot(t).abs() < 1e-15);
-        let f1 = drag_per_length(1024.0, 1.0, 0.4, un);
-        let f2 = drag_per_length(1024.0, 1.0, 0.4, un * 2.0);
+        let f1 = drag_per_length(1024.0, 1.0, 0.4, u, t);
+        assert!(f1.dot(t).abs() < 1e-12);
+        let f2 = drag_per_length(1024.0, 1.0, 0.4, u * 2.0, t);
         assert!((f2.norm() / f1.norm() - 4.0).abs() < 1e-12);
-        // Crossflow on a vertical pipe: ½ ρ Cd D u².
-        let f = drag_per_length(1024.0, 1.2, 0.4, normal_component(u, Vec2::new(0.0, 1.0)));
+        // ½ ρ Cd D |u_n| u_n with u_n = u − (u·t) t.
+        let un = normal_component(u, t);
+        assert!((f1 - un * (0.5 * 1024.0 * 0.4 * un.norm())).norm() < 1e-9);
+        // Crossflow on a vertical pipe: ½ ρ Cd D u², along u.
+        let f = drag_per_length(1024.0, 1.2, 0.4, u, Vec2::new(0.0, 1.0));
         assert!((f.x - 0.5 * 1024.0 * 1.2 * 0.4).abs() < 1e-9 && f.y == 0.0);
     }
 }
