@@ -211,12 +211,14 @@ impl Catenary {
             v_start: z[1],
             laid: 0.0,
         };
-        let z = newton(
-            [h0, v0],
-            |z| [1e-6 * z[0], 1e-6 * (z[0] + z[1].abs())],
-            |z| z[0] > 0.0,
-            |z| shoot(p, dir, free(z), 0, None).map(|e| e - target),
-        )?;
+        let z = coarse_then_fine([h0, v0], |z, steps| {
+            newton(
+                z,
+                |z| [1e-6 * z[0], 1e-6 * (z[0] + z[1].abs())],
+                |z| z[0] > 0.0,
+                |z| shoot(p, dir, free(z), 0, steps, None).map(|e| e - target),
+            )
+        })?;
         let mut cat = Catenary::build(p, dir, free(z), 0)?;
         let Some(yb) = p.seabed else { return Ok(cat) };
         let lowest = cat.p.iter().map(|q| q.y).fold(f64::INFINITY, f64::min);
@@ -232,18 +234,22 @@ impl Catenary {
 
         // Laid part from the lower pin: unknowns (H, L_b), V = 0 at the touchdown.
         let (h0, lb0) = inextensible_laid(p.length, p.weight, target)?;
-        let n_laid = ((STEPS as f64 * lb0 / p.length).round() as usize).clamp(1, STEPS - 1);
+        let laid_steps =
+            |steps: usize| ((steps as f64 * lb0 / p.length).round() as usize).clamp(1, steps - 1);
+        let n_laid = laid_steps(STEPS);
         let laid = |z: [f64; 2]| Trial {
             h: z[0],
             v_start: 0.0,
             laid: z[1],
         };
-        let z = newton(
-            [h0, lb0],
-            |z| [1e-6 * z[0], 1e-6 * p.length],
-            |z| z[0] > 0.0 && z[1] >= 0.0 && z[1] < p.length,
-            |z| shoot(p, dir, laid(z), n_laid, None).map(|e| e - target),
-        )?;
+        let z = coarse_then_fine([h0, lb0], |z, steps| {
+            newton(
+                z,
+                |z| [1e-6 * z[0], 1e-6 * p.length],
+                |z| z[0] > 0.0 && z[1] >= 0.0 && z[1] < p.length,
+                |z| shoot(p, dir, laid(z), laid_steps(steps), steps, None).map(|e| e - target),
+            )
+        })?;
         cat = Catenary::build(p, dir, laid(z), n_laid)?;
         Ok(cat)
     }
@@ -259,7 +265,7 @@ impl Catenary {
             v_start: v0,
             laid: 0.0,
         };
-        let reach = |v0: f64| shoot(p, 1.0, trial(v0), 0, None).map(|q| q.y - rise);
+        let reach = |v0: f64| shoot(p, 1.0, trial(v0), 0, STEPS, None).map(|q| q.y - rise);
         let tiny = 1e-9 * p.weight * p.length;
         match reach(tiny) {
             Some(r) if r < 0.0 => {}
@@ -291,7 +297,7 @@ impl Catenary {
         n_laid: usize,
     ) -> Result<Catenary, CatenaryError> {
         let mut g = Grid::default();
-        shoot(p, dir, t, n_laid, Some(&mut g))
+        shoot(p, dir, t, n_laid, STEPS, Some(&mut g))
             .ok_or(CatenaryError::NoSolution("strain not finite or <= -1"))?;
         g.p[0] = p.bottom;
         *g.p.last_mut().expect("grid is not empty") = p.top;
@@ -398,15 +404,35 @@ impl Catenary {
     }
 }
 
+/// The shooting's Newton iteration `solve(start, steps)` first on a grid
+/// [`COARSENING`] times coarser than [`STEPS`] (a shot costs that much less), then on
+/// the full grid from its solution. RK4's error on the coarse grid is far below the
+/// shooting's tolerance on smooth lines (on the paper's riser, empty or full, the two
+/// solutions agree to the last digit of H and V0), so the full grid mostly confirms
+/// the coarse solution with one shot instead of iterating five times or more; it
+/// iterates on where the error is larger. Where the coarse iteration fails, the full
+/// one starts from `start` itself.
+fn coarse_then_fine(
+    start: [f64; 2],
+    solve: impl Fn([f64; 2], usize) -> Result<[f64; 2], CatenaryError>,
+) -> Result<[f64; 2], CatenaryError> {
+    let coarse = solve(start, STEPS / COARSENING).unwrap_or(start);
+    solve(coarse, STEPS)
+}
+
+/// How much coarser the grid of the shooting's first iterations is ([`coarse_then_fine`]).
+const COARSENING: usize = 8;
+
 /// Integrates the line with RK4 in the mirrored frame (origin at the lower pin, span
-/// to the right): `n_laid` steps on the laid part [0, L_b], the rest of [`STEPS`] on
-/// the suspended part. Returns the end point relative to the lower pin, or None if
+/// to the right) on `steps` steps: `n_laid` on the laid part [0, L_b], the rest on the
+/// suspended part. Returns the end point relative to the lower pin, or None if
 /// the strain is not finite or <= -1. With `grid`, stores absolute points and slopes.
 fn shoot(
     p: &CatenaryProblem,
     dir: f64,
     t: Trial,
     n_laid: usize,
+    steps: usize,
     mut grid: Option<&mut Grid>,
 ) -> Option<Vec2> {
     // Slope d(x, y)/ds at s, local elevation y, vertical tension v.
@@ -419,7 +445,7 @@ fn shoot(
     };
     // V(s): 0 on the laid part (where v_start = 0), v_start + w (s - L_b) beyond.
     let v = |s: f64| t.v_start + p.weight * (s - t.laid).max(0.0);
-    let segments = [(0.0, t.laid, n_laid), (t.laid, p.length, STEPS - n_laid)];
+    let segments = [(0.0, t.laid, n_laid), (t.laid, p.length, steps - n_laid)];
     let mut q = Vec2::ZERO;
     let mut store = |s: f64, q: Vec2, k: Vec2| {
         if let Some(g) = grid.as_deref_mut() {
