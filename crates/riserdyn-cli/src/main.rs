@@ -5,15 +5,8 @@
 //! large for the machine, an output directory another run is writing); 3 an I/O
 //! failure; 130 and 143 interrupted by SIGINT and SIGTERM (results up to then kept).
 
-mod figures;
-mod modes_cmd;
 mod progress;
-mod report;
-mod resonance;
-mod resources;
-mod shards;
 mod stop;
-mod study;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -22,10 +15,11 @@ use std::time::Instant;
 use anyhow::Context;
 use clap::{Parser, Subcommand};
 use riserdyn::environment::Wave;
-use riserdyn::{RunReport, Simulation};
+use riserdyn::Simulation;
 use riserdyn_io::case::{default_case_text, load_case_file, load_case_str, LoadedCase};
-use riserdyn_io::results::{ResultsLayout, ResultsWriter};
-use serde_json::json;
+use riserdyn_io::results::ResultsWriter;
+use riserdyn_study::run::{layout_of, planned, summary, Ended, Status};
+use riserdyn_study::{modal, report, resources, shards, study};
 
 #[derive(Parser)]
 #[command(
@@ -244,30 +238,6 @@ fn check(case: Option<&Path>, overrides: &[String]) -> Result<(), Failure> {
     Ok(())
 }
 
-/// The results layout of a run of `sim`.
-fn layout_of(loaded: &LoadedCase, sim: &Simulation) -> ResultsLayout {
-    ResultsLayout {
-        case_name: loaded.case.name.clone(),
-        arc_length_node: sim.arc_lengths(),
-        planned_records: usize::try_from(sim.output_times().total()).unwrap_or(usize::MAX),
-        contents: loaded.case.contents.flow().is_some(),
-    }
-}
-
-fn planned<'a>(
-    loaded: &'a LoadedCase,
-    sim: &Simulation,
-    layout: &'a ResultsLayout,
-    with_fields: bool,
-) -> resources::Planned<'a> {
-    resources::Planned {
-        name: &loaded.case.name,
-        estimate: sim.estimate(),
-        layout,
-        with_fields,
-    }
-}
-
 /// An I/O error as a failure: a refusal (exit 2) when the output directory is a file
 /// or busy, an I/O failure (exit 3) otherwise.
 fn output_failure(e: std::io::Error) -> Failure {
@@ -364,51 +334,6 @@ fn run(
     }
 }
 
-/// How a run ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Status {
-    Completed,
-    Failed,
-    Interrupted,
-}
-
-impl Status {
-    fn name(self) -> &'static str {
-        match self {
-            Status::Completed => "completed",
-            Status::Failed => "failed",
-            Status::Interrupted => "interrupted",
-        }
-    }
-}
-
-/// A run's end: its status, its work and the error that stopped it.
-struct Ended {
-    status: Status,
-    report: RunReport,
-    error: Option<String>,
-}
-
-impl Ended {
-    fn of(outcome: &Result<RunReport, riserdyn::RunFailure>) -> Self {
-        match outcome {
-            Ok(r) => Self {
-                status: Status::Completed,
-                report: *r,
-                error: None,
-            },
-            Err(f) => Self {
-                status: match f.error {
-                    riserdyn::SimulationError::Interrupted { .. } => Status::Interrupted,
-                    _ => Status::Failed,
-                },
-                report: f.report,
-                error: Some(f.error.to_string()),
-            },
-        }
-    }
-}
-
 fn modes(
     case: Option<&Path>,
     count: usize,
@@ -418,12 +343,12 @@ fn modes(
     let loaded = load(case, overrides)?;
     let sim = Simulation::new(&loaded.case).map_err(input)?;
     warn(&sim);
-    let analysis = modes_cmd::analyse(&sim, count.max(1)).map_err(|e| Failure {
+    let analysis = modal::analyse(&sim, count.max(1)).map_err(|e| Failure {
         code: 1,
         error: anyhow::anyhow!(e),
     })?;
-    print!("{}", modes_cmd::to_text(&analysis));
-    modes_cmd::write(out, &loaded, &analysis, &sim.arc_lengths())
+    print!("{}", modal::to_text(&analysis));
+    modal::write(out, &loaded, &analysis, &sim.arc_lengths())
         .with_context(|| format!("writing {}", out.display()))
         .map_err(io)?;
     println!(
@@ -466,14 +391,21 @@ fn run_study(
         .with_context(|| format!("creating {}", out.display()))
         .map_err(io)?;
     let _lock = riserdyn_io::results::lock::DirectoryLock::acquire(&out).map_err(output_failure)?;
-    let outcome =
-        study::run_study(&study, &out, jobs, quiet, force, stop.flag()).map_err(|e| match e {
-            study::StudyFailure::Refused(e) => input(anyhow::anyhow!(e)),
-            study::StudyFailure::Failed(e) => Failure {
-                code: 1,
-                error: anyhow::anyhow!(e),
-            },
-        })?;
+    let outcome = study::run_study(
+        &study,
+        &out,
+        jobs,
+        &progress::StudyBar::new(quiet),
+        force,
+        stop.flag(),
+    )
+    .map_err(|e| match e {
+        study::StudyFailure::Refused(e) => input(anyhow::anyhow!(e)),
+        study::StudyFailure::Failed(e) => Failure {
+            code: 1,
+            error: anyhow::anyhow!(e),
+        },
+    })?;
     if outcome.interrupted {
         let cut = outcome.cases.iter().filter(|c| c.interrupted).count();
         let finished = outcome.cases.len() - cut;
@@ -546,64 +478,4 @@ fn write_report(
         dir.join("report.html").display()
     );
     Ok(())
-}
-
-fn summary(loaded: &LoadedCase, sim: &Simulation, ended: &Ended, wall: f64) -> serde_json::Value {
-    let c = sim.catenary();
-    let report = &ended.report;
-    json!({
-        "program": "riserdyn",
-        "version": env!("CARGO_PKG_VERSION"),
-        "status": ended.status.name(),
-        "error": ended.error,
-        "warnings": sim
-            .warnings()
-            .iter()
-            .map(|w| json!({"kind": w.kind.name(), "key": w.key, "message": w.message}))
-            .collect::<Vec<_>>(),
-        "case_origin": loaded.origin,
-        "overrides": loaded.overrides,
-        "case": loaded.resolved,
-        "elements": sim.system().elements(),
-        "wall_time_s": wall,
-        "steps": report.statistics.steps,
-        "rejected_steps": report.statistics.rejected_steps,
-        "force_evaluations": report.statistics.force_evaluations,
-        "newton_iterations": report.statistics.newton_iterations,
-        "factorizations": report.statistics.factorizations,
-        "outputs": report.outputs,
-        "end_time_s": report.end_time,
-        "time_step_s": report.time_step,
-        "timeseries_columns": riserdyn_io::results::csv::COLUMNS
-            .iter()
-            .zip(riserdyn_io::results::csv::UNITS)
-            .map(|(name, unit)| json!({"name": name, "unit": unit}))
-            .collect::<Vec<_>>(),
-        "initial_catenary": {
-            "horizontal_tension_n": c.horizontal_tension(),
-            "top_tension_n": c.top_tension(),
-            "bottom_tension_n": c.bottom_tension(),
-            "laid_length_m": c.laid_length(),
-        },
-        "irregular_sea": irregular_sea(sim),
-    })
-}
-
-/// What an irregular sea became (null otherwise): its components, their significant
-/// height and frequencies, and the fast kinematics' grid step and lattice spacing.
-fn irregular_sea(sim: &Simulation) -> serde_json::Value {
-    match sim.system().environment().wave() {
-        Some(Wave::Irregular(w)) => {
-            let (lo, hi) = w.frequencies();
-            json!({
-                "components": w.len(),
-                "significant_height_of_components_m": w.significant_height(),
-                "lowest_frequency_hz": lo,
-                "highest_frequency_hz": hi,
-                "kinematics_interval_s": w.interval(),
-                "kinematics_cell_m": w.cell(),
-            })
-        }
-        _ => serde_json::Value::Null,
-    }
 }

@@ -1,11 +1,12 @@
-//! A recorder wrapper that shows a progress bar (simulated time, its rate, ETA) on stderr
-//! when stderr is a terminal, and passes every sample on.
+//! Progress bars on stderr when it is a terminal: a recorder wrapper for one run
+//! (simulated time, its rate, ETA), and a study's ([`StudyBar`]).
 
 use std::io::IsTerminal;
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
 use riserdyn::output::{RecordError, Recorder, Sample};
+use riserdyn_study::study::StudyProgress;
 
 /// Passes samples to `inner` and advances a progress bar in simulated milliseconds.
 pub struct WithProgress<R> {
@@ -63,5 +64,54 @@ impl<R: Recorder> Recorder for WithProgress<R> {
             ));
         }
         Ok(())
+    }
+}
+
+/// A study's bar: simulated milliseconds of all its cases, and how many are done and
+/// running; hidden when `quiet` or stderr is not a terminal.
+pub struct StudyBar {
+    bar: ProgressBar,
+    cases: std::sync::atomic::AtomicUsize,
+}
+
+impl StudyBar {
+    pub fn new(quiet: bool) -> Self {
+        let bar = if !quiet && std::io::stderr().is_terminal() {
+            let bar = ProgressBar::new(0);
+            bar.set_style(
+                ProgressStyle::with_template("{bar:40} {msg}  simulated {pos}/{len} ms, ETA {eta}")
+                    .expect("valid template"),
+            );
+            bar
+        } else {
+            ProgressBar::hidden()
+        };
+        Self {
+            bar,
+            cases: Default::default(),
+        }
+    }
+}
+
+impl StudyProgress for StudyBar {
+    fn begin(&self, cases: usize, simulated: f64) {
+        use std::sync::atomic::Ordering;
+        self.cases.store(cases, Ordering::Relaxed);
+        self.bar.set_length((simulated * 1e3).round() as u64);
+        self.cases(0, 0);
+    }
+
+    fn cases(&self, done: usize, running: usize) {
+        let n = self.cases.load(std::sync::atomic::Ordering::Relaxed);
+        self.bar
+            .set_message(format!("{done}/{n} cases done, {running} running"));
+    }
+
+    fn simulated(&self, dt: f64) {
+        self.bar.inc((dt * 1e3).round() as u64);
+    }
+
+    fn end(&self) {
+        self.bar.finish_and_clear();
     }
 }

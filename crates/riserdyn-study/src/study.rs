@@ -1,22 +1,43 @@
-//! `riserdyn study`: run every case of a study in parallel (one results directory per
-//! case), then write the study's figures and report.
+//! The study runner: every case of a study in parallel (one results directory per
+//! case), each collected for the report ([`run_study`]).
 //!
 //! Each case runs on one thread from start to end, so its results do not depend on the
 //! number of threads (tested: identical files with 1 and 2 jobs).
 
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 
-use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
-use riserdyn::model::{Case, Contents, SlugModel};
+use riserdyn::model::Case;
 use riserdyn::output::{RecordError, Recorder, Sample};
 use riserdyn::post::collect::{Collector, Tee};
 use riserdyn::{RunReport, Simulation};
 use riserdyn_io::results::ResultsWriter;
 use riserdyn_io::study::{Study, StudyCase};
+
+use crate::forcing::forcing_frequencies;
+use crate::modal::ModalAnalysis;
+use crate::run::{layout_of, planned, summary, Ended, Status};
+
+/// What a study reports while it runs, for a front end to show (a progress bar, a
+/// notebook widget); every method does nothing unless overridden. Called from the
+/// study's worker threads.
+pub trait StudyProgress: Sync {
+    /// Before the first case: the number of cases and their total simulated time, s.
+    fn begin(&self, _cases: usize, _simulated: f64) {}
+    /// Cases finished and running changed.
+    fn cases(&self, _done: usize, _running: usize) {}
+    /// Some case advanced by `dt` s of simulated time.
+    fn simulated(&self, _dt: f64) {}
+    /// After the last case.
+    fn end(&self) {}
+}
+
+/// Progress that shows nothing.
+pub struct Silent;
+
+impl StudyProgress for Silent {}
 
 /// What one case of a study produced.
 #[derive(Debug)]
@@ -49,7 +70,7 @@ pub struct CaseOutcome {
     pub laid_length: f64,
     /// Static equilibrium, the lowest natural modes, and (slug model 1) the modes the
     /// slug load drives; or why there are none.
-    pub modal: Result<crate::modes_cmd::ModalAnalysis, String>,
+    pub modal: Result<ModalAnalysis, String>,
 }
 
 /// A whole study's results.
@@ -71,41 +92,15 @@ pub struct StudyOutcome {
     pub jobs: usize,
 }
 
-/// The forcing frequencies of a case: the wave's and the slugs' (U_m / L_s, or the range
-/// of model 2), Hz.
-pub fn forcing_frequencies(case: &Case) -> Vec<(String, f64)> {
-    let mut f = Vec::new();
-    if let Some(period) = case.waves.as_ref().and_then(|w| w.peak_period()) {
-        f.push(("wave".to_string(), 1.0 / period));
-    }
-    if let Contents::Slug { model, flow, .. } = &case.contents {
-        match model {
-            SlugModel::Constant { wavelength } => {
-                f.push(("slug".into(), flow.velocity / wavelength))
-            }
-            SlugModel::Inclination {
-                wavelength_min,
-                wavelength_max,
-                ..
-            } => {
-                f.push(("slug (slowest)".into(), flow.velocity / wavelength_max));
-                f.push(("slug (fastest)".into(), flow.velocity / wavelength_min));
-            }
-        }
-    }
-    f
-}
-
-/// Advances a shared progress bar by the simulated time.
+/// Reports each sample's advance in simulated time.
 struct Progress<'a> {
-    bar: &'a ProgressBar,
+    progress: &'a dyn StudyProgress,
     last: f64,
 }
 
 impl Recorder for Progress<'_> {
     fn record(&mut self, s: &Sample<'_>) -> Result<(), RecordError> {
-        let step = ((s.time - self.last) * 1e3).round().max(0.0) as u64;
-        self.bar.inc(step);
+        self.progress.simulated((s.time - self.last).max(0.0));
         self.last = s.time;
         Ok(())
     }
@@ -116,12 +111,12 @@ fn run_case(
     sim: &Simulation,
     dir: &Path,
     study: &Study,
-    bar: &ProgressBar,
+    progress: &dyn StudyProgress,
     stop: &AtomicBool,
 ) -> Result<CaseOutcome, String> {
     let (start_up, snapshots) = (study.start_up, &study.snapshots);
     let case = &c.loaded.case;
-    let layout = crate::layout_of(&c.loaded, sim);
+    let layout = layout_of(&c.loaded, sim);
     let create = if study.fields {
         ResultsWriter::create
     } else {
@@ -130,13 +125,19 @@ fn run_case(
     let writer =
         create(&dir.join(&c.name), &layout).map_err(|e| format!("case {}: {e}", c.name))?;
     let collector = Collector::new(case.riser.element_count(), start_up, snapshots.to_vec());
-    let mut recorder = Tee(Tee(writer, collector), Progress { bar, last: 0.0 });
+    let mut recorder = Tee(
+        Tee(writer, collector),
+        Progress {
+            progress,
+            last: 0.0,
+        },
+    );
     let start = Instant::now();
     let outcome = sim.run_until(&mut recorder, stop);
     let wall_time = start.elapsed().as_secs_f64();
     let Tee(Tee(writer, collected), _) = recorder;
-    let ended = crate::Ended::of(&outcome);
-    let summary = crate::summary(&c.loaded, sim, &ended, wall_time);
+    let ended = Ended::of(&outcome);
+    let summary = summary(&c.loaded, sim, &ended, wall_time);
     writer
         .finish(&summary)
         .map_err(|e| format!("case {}: {e}", c.name))?;
@@ -149,13 +150,13 @@ fn run_case(
         collected,
         report: ended.report,
         error: ended.error,
-        interrupted: ended.status == crate::Status::Interrupted,
+        interrupted: ended.status == Status::Interrupted,
         warnings: sim.warnings().iter().map(ToString::to_string).collect(),
         wall_time,
         arc_length_node: sim.arc_lengths(),
         laid_length: sim.catenary().laid_length(),
-        modal: if study.modes > 0 && ended.status != crate::Status::Interrupted {
-            crate::modes_cmd::analyse(sim, study.modes)
+        modal: if study.modes > 0 && ended.status != Status::Interrupted {
+            crate::modal::analyse(sim, study.modes)
         } else {
             Err("not asked for (modes = 0 in the study file)".into())
         },
@@ -172,8 +173,8 @@ pub enum StudyFailure {
     Failed(String),
 }
 
-/// Runs every case of `study` on `jobs` threads, writing `out/<case>/`; shows progress
-/// on stderr when it is a terminal. Every case is set up (and its cost checked by
+/// Runs every case of `study` on `jobs` threads, writing `out/<case>/`, telling
+/// `progress` how it goes. Every case is set up (and its cost checked by
 /// [`resources::check`](crate::resources::check)) before the first runs. When `stop`
 /// turns true, the running cases stop at their next output time with their files
 /// finished, and the cases not yet started are left out of the outcome.
@@ -181,7 +182,7 @@ pub fn run_study(
     study: &Study,
     out: &Path,
     jobs: usize,
-    quiet: bool,
+    progress: &dyn StudyProgress,
     force: bool,
     stop: &AtomicBool,
 ) -> Result<StudyOutcome, StudyFailure> {
@@ -204,37 +205,26 @@ pub fn run_study(
         .cases
         .iter()
         .zip(&sims)
-        .map(|(c, sim)| crate::layout_of(&c.loaded, sim))
+        .map(|(c, sim)| layout_of(&c.loaded, sim))
         .collect();
     let planned: Vec<_> = study
         .cases
         .iter()
         .zip(&sims)
         .zip(&layouts)
-        .map(|((c, sim), layout)| crate::planned(&c.loaded, sim, layout, study.fields))
+        .map(|((c, sim), layout)| planned(&c.loaded, sim, layout, study.fields))
         .collect();
     crate::resources::check(&planned, out, force).map_err(StudyFailure::Refused)?;
 
-    let total_ms: u64 = study
+    let n = study.cases.len();
+    let simulated = study
         .cases
         .iter()
-        .map(|c| (c.loaded.case.simulation.duration * 1e3).round() as u64)
+        .map(|c| c.loaded.case.simulation.duration)
         .sum();
-    let bar = if !quiet && std::io::stderr().is_terminal() {
-        let bar = ProgressBar::new(total_ms);
-        bar.set_style(
-            ProgressStyle::with_template("{bar:40} {msg}  simulated {pos}/{len} ms, ETA {eta}")
-                .expect("valid template"),
-        );
-        bar
-    } else {
-        ProgressBar::hidden()
-    };
+    progress.begin(n, simulated);
     let done = AtomicUsize::new(0);
     let running = AtomicUsize::new(0);
-    let n = study.cases.len();
-    let message = |done: usize, running: usize| format!("{done}/{n} cases done, {running} running");
-    bar.set_message(message(0, 0));
     let start = Instant::now();
     let results: Vec<Option<Result<CaseOutcome, String>>> = pool.install(|| {
         study
@@ -246,16 +236,16 @@ pub fn run_study(
                     return None;
                 }
                 let r = running.fetch_add(1, Ordering::SeqCst) + 1;
-                bar.set_message(message(done.load(Ordering::SeqCst), r));
-                let outcome = run_case(c, sim, out, study, &bar, stop);
+                progress.cases(done.load(Ordering::SeqCst), r);
+                let outcome = run_case(c, sim, out, study, progress, stop);
                 let r = running.fetch_sub(1, Ordering::SeqCst) - 1;
                 let d = done.fetch_add(1, Ordering::SeqCst) + 1;
-                bar.set_message(message(d, r));
+                progress.cases(d, r);
                 Some(outcome)
             })
             .collect()
     });
-    bar.finish_and_clear();
+    progress.end();
     let cases = results
         .into_iter()
         .flatten()

@@ -17,7 +17,8 @@ use riserdyn::{RunReport, Simulation};
 use riserdyn_io::study::{load_study, CaseLimit, Study};
 use serde::{Deserialize, Serialize};
 
-use crate::study::{forcing_frequencies, CaseOutcome, StudyOutcome};
+use crate::forcing::forcing_frequencies;
+use crate::study::{CaseOutcome, StudyOutcome};
 
 /// The I-th (1-based) of N slices of a study's cases.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -217,7 +218,7 @@ pub fn merge(dirs: &[PathBuf]) -> Result<(Study, StudyOutcome), String> {
             arc_length_node: stored.arc_length_node,
             laid_length: stored.laid_length,
             modal: if study.modes > 0 && !stored.interrupted {
-                crate::modes_cmd::analyse(&sim, study.modes)
+                crate::modal::analyse(&sim, study.modes)
             } else {
                 Err("not asked for (modes = 0 in the study file)".into())
             },

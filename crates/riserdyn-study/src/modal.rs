@@ -45,7 +45,7 @@ pub fn analyse(sim: &Simulation, count: usize) -> Result<ModalAnalysis, String> 
     let span = if dofs <= ALL_MODES_DOFS {
         f64::INFINITY
     } else {
-        crate::study::forcing_frequencies(case)
+        crate::forcing::forcing_frequencies(case)
             .iter()
             .map(|(_, f)| PARTICIPATION_SPAN * f)
             .fold(0.0, f64::max)
@@ -57,7 +57,7 @@ pub fn analyse(sim: &Simulation, count: usize) -> Result<ModalAnalysis, String> 
         natural_modes(case, &statics.positions, count).map_err(|e| e.to_string())?
     };
     let participation = slug_participation(case, &statics.positions, &all);
-    let slug_frequency = crate::study::forcing_frequencies(case)
+    let slug_frequency = crate::forcing::forcing_frequencies(case)
         .into_iter()
         .find(|(what, _)| what == "slug")
         .map(|(_, f)| f);
@@ -152,8 +152,8 @@ pub fn nearest(p: &[Participation], f: f64) -> Option<(usize, Participation)> {
 
 /// The first (up to six) mode shapes along the riser: the normal and axial components
 /// of each node's modal displacement (largest 1 m) against unstretched arc length.
-fn figure(a: &ModalAnalysis, arc: &[f64]) -> crate::figures::Figure {
-    use crate::figures::{Figure, Panel, Series};
+fn figure(a: &ModalAnalysis, arc: &[f64]) -> crate::figure::Figure {
+    use crate::figure::{Figure, Panel, Series};
     let pos = &a.statics.positions;
     let n = pos.len() - 1;
     // Node tangent: along the chord of the neighbours (the element's at the pins).
@@ -208,7 +208,7 @@ pub fn write(
 ) -> std::io::Result<()> {
     use std::io::Write;
     std::fs::create_dir_all(dir)?;
-    crate::figures::render(&figure(a, arc), dir)?;
+    crate::figure::render(&figure(a, arc), dir)?;
     riserdyn_io::results::summary::write_summary(&dir.join("modes.json"), &to_json(loaded, a))?;
     let mut csv = riserdyn_io::results::atomic::AtomicFile::create(&dir.join("modes.csv"))?;
     writeln!(csv, "mode,frequency_hz,period_s")?;

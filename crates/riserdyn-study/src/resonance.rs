@@ -13,8 +13,9 @@
 use riserdyn::modes::{modes_up_to, Modes};
 use riserdyn::Simulation;
 
-use crate::figures::{Figure, Panel, Series};
-use crate::report::{line_of as line, Block, CaseNumbers};
+use crate::analysis::{line_of as line, CaseNumbers};
+use crate::document::{table, Block};
+use crate::figure::{Figure, Panel, Series};
 use crate::study::{CaseOutcome, StudyOutcome};
 
 /// A mode is called axial when at least this share of its kinetic energy is along the
@@ -168,7 +169,7 @@ fn character(modes: &Modes, index: usize) -> &'static str {
 fn sweep_modes(points: &[Point<'_>]) -> Result<Modes, String> {
     let first = points[0].case;
     let sim = Simulation::new(&first.case).map_err(|e| e.to_string())?;
-    let statics = crate::modes_cmd::static_state(&sim)?;
+    let statics = crate::modal::static_state(&sim)?;
     let top = points.last().map_or(0.0, |p| p.frequency);
     modes_up_to(&first.case, &statics.positions, usize::MAX, 1.05 * top).map_err(|e| e.to_string())
 }
@@ -260,7 +261,7 @@ pub fn section(outcome: &StudyOutcome, numbers: &[CaseNumbers]) -> (Vec<Block>, 
                 ),
             });
         }
-        blocks.push(crate::report::table(
+        blocks.push(table(
             &[
                 "curve",
                 "peak",
