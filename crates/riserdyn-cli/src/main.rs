@@ -19,7 +19,7 @@ use riserdyn::Simulation;
 use riserdyn_io::case::{default_case_text, load_case_file, load_case_str, LoadedCase};
 use riserdyn_io::results::ResultsWriter;
 use riserdyn_study::run::{layout_of, planned, summary, Ended, Status};
-use riserdyn_study::{modal, report, resources, shards, study};
+use riserdyn_study::{execute, modal, resources, shards, study};
 
 #[derive(Parser)]
 #[command(
@@ -366,77 +366,78 @@ fn run_study(
     force: bool,
     shard: Option<shards::Shard>,
 ) -> Result<(), Failure> {
-    use riserdyn_io::study::{load_study, CaseLimit};
-    let limit = if force {
-        CaseLimit::Unlimited
-    } else {
-        CaseLimit::Capped
+    let out = match out {
+        Some(out) => out,
+        None => execute::default_out(name).map_err(study_failure)?,
     };
-    let mut study = load_study(name, limit).map_err(|e| input(anyhow::anyhow!("{e}")))?;
-    if let Some(shard) = shard {
-        shards::select(&mut study, shard);
-    }
-    for c in &study.cases {
-        refuse_unusual(&c.loaded, force).map_err(|f| Failure {
-            error: f.error.context(format!("case {}", c.name)),
-            ..f
-        })?;
-    }
-    let out = out.unwrap_or_else(|| PathBuf::from(format!("study-{}", study.name)));
     let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let stop = stop::StopSignal::install()
         .context("installing the SIGINT/SIGTERM handlers")
         .map_err(io)?;
-    std::fs::create_dir_all(&out)
-        .with_context(|| format!("creating {}", out.display()))
-        .map_err(io)?;
-    let _lock = riserdyn_io::results::lock::DirectoryLock::acquire(&out).map_err(output_failure)?;
-    let outcome = study::run_study(
-        &study,
+    let options = execute::Options { jobs, force, shard };
+    let finished = execute::run(
+        name,
         &out,
-        jobs,
+        options,
         &progress::StudyBar::new(quiet),
-        force,
         stop.flag(),
     )
-    .map_err(|e| match e {
-        study::StudyFailure::Refused(e) => input(anyhow::anyhow!(e)),
-        study::StudyFailure::Failed(e) => Failure {
+    .map_err(study_failure)?;
+    match finished {
+        execute::Finished::Interrupted { outcome, cases } => {
+            let cut = outcome.cases.iter().filter(|c| c.interrupted).count();
+            let finished = outcome.cases.len() - cut;
+            Err(Failure {
+                code: stop.exit_code().unwrap_or(130),
+                error: anyhow::anyhow!(
+                    "interrupted: of {cases} cases, {finished} finished, {cut} cut short (status \
+                     \"interrupted\" in their summary.json) and {} not started; no report written",
+                    cases - outcome.cases.len()
+                ),
+            })
+        }
+        execute::Finished::Shard { outcome, shard } => {
+            println!(
+                "study {} shard {}/{}: {} cases in {:.2} s wall on {} threads, in {}; \
+                 `riserdyn study merge` the shards' directories for the report",
+                outcome.name,
+                shard.index,
+                shard.count,
+                outcome.cases.len(),
+                outcome.wall_time,
+                outcome.jobs,
+                out.display()
+            );
+            Ok(())
+        }
+        execute::Finished::Report { outcome, report } => {
+            reported(&outcome, &report);
+            Ok(())
+        }
+    }
+}
+
+/// A study that did not run as a failure: refused input (exit 2), a run or file that
+/// failed (exit 1), the output directory busy or unwritable (exit 2 or 3).
+fn study_failure(e: execute::ExecuteError) -> Failure {
+    use execute::ExecuteError;
+    match e {
+        ExecuteError::Refused(_) => input(anyhow::anyhow!(e)),
+        ExecuteError::Unusual { .. } => {
+            input(anyhow::anyhow!("{e}\n(--force runs the case anyway)"))
+        }
+        ExecuteError::Failed(_) => Failure {
             code: 1,
             error: anyhow::anyhow!(e),
         },
-    })?;
-    if outcome.interrupted {
-        let cut = outcome.cases.iter().filter(|c| c.interrupted).count();
-        let finished = outcome.cases.len() - cut;
-        return Err(Failure {
-            code: stop.exit_code().unwrap_or(130),
-            error: anyhow::anyhow!(
-                "interrupted: of {} cases, {finished} finished, {cut} cut short (status \
-                 \"interrupted\" in their summary.json) and {} not started; no report written",
-                study.cases.len(),
-                study.cases.len() - outcome.cases.len()
-            ),
-        });
+        ExecuteError::Io { context, source } => {
+            let f = output_failure(source);
+            Failure {
+                error: f.error.context(context),
+                ..f
+            }
+        }
     }
-    if let Some(shard) = shard {
-        shards::write(&out, &shards::study_reference(name), shard, &outcome)
-            .with_context(|| format!("writing the shard's outcomes into {}", out.display()))
-            .map_err(io)?;
-        println!(
-            "study {} shard {}/{}: {} cases in {:.2} s wall on {} threads, in {}; \
-             `riserdyn study merge` the shards' directories for the report",
-            outcome.name,
-            shard.index,
-            shard.count,
-            outcome.cases.len(),
-            outcome.wall_time,
-            outcome.jobs,
-            out.display()
-        );
-        return Ok(());
-    }
-    write_report(&out, &study, &outcome)
 }
 
 /// `riserdyn study merge DIR...`: the report of a study run in shards.
@@ -446,24 +447,14 @@ fn merge_study(dirs: &[PathBuf], out: Option<PathBuf>) -> Result<(), Failure> {
             "riserdyn study merge needs the shards' output directories"
         )));
     };
-    let (study, outcome) = shards::merge(dirs).map_err(|e| input(anyhow::anyhow!(e)))?;
     let out = out.unwrap_or_else(|| first.clone());
-    std::fs::create_dir_all(&out)
-        .with_context(|| format!("creating {}", out.display()))
-        .map_err(io)?;
-    write_report(&out, &study, &outcome)
+    let (outcome, report) = execute::merge(dirs, &out).map_err(study_failure)?;
+    reported(&outcome, &report);
+    Ok(())
 }
 
-/// Writes the report of `outcome` into `out/study` and says where it is.
-fn write_report(
-    out: &Path,
-    study: &riserdyn_io::study::Study,
-    outcome: &study::StudyOutcome,
-) -> Result<(), Failure> {
-    let dir = study::study_dir(out);
-    report::write(&dir, study, outcome)
-        .with_context(|| format!("writing the report into {}", dir.display()))
-        .map_err(io)?;
+/// Says where the report of `outcome` is, and which cases stopped early.
+fn reported(outcome: &study::StudyOutcome, report: &Path) {
     for c in &outcome.cases {
         if let Some(e) = &c.error {
             eprintln!("warning: case {} stopped early: {e}", c.name);
@@ -475,7 +466,6 @@ fn write_report(
         outcome.cases.len(),
         outcome.wall_time,
         outcome.jobs,
-        dir.join("report.html").display()
+        report.join("report.html").display()
     );
-    Ok(())
 }

@@ -16,10 +16,13 @@
 //! - [`document`]: the report's document model (Markdown, HTML);
 //! - [`study_figures`], [`resonance`]: the study's figures and its resonance section;
 //! - [`report`]: the study report and the paper's findings;
-//! - [`shards`]: a study in disjoint slices, and their merge.
+//! - [`shards`]: a study in disjoint slices, and their merge;
+//! - [`execute`]: a study run end to end (loaded, checked, run, reported or kept as a
+//!   shard), as the front ends run it.
 
 pub mod analysis;
 pub mod document;
+pub mod execute;
 pub mod figure;
 pub mod forcing;
 pub mod modal;
