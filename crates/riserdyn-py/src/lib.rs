@@ -5,11 +5,12 @@
 //! results (pandas, xarray).
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods};
-use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
+use pyo3::exceptions::{PyKeyboardInterrupt, PyOSError, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use riserdyn::output::{RecordError, Recorder, Sample};
@@ -20,6 +21,9 @@ use riserdyn_io::case::{
     Location,
 };
 use riserdyn_io::results::{csv, netcdf, ResultsLayout};
+use riserdyn_study::execute::{self, ExecuteError, Finished};
+use riserdyn_study::shards::Shard;
+use riserdyn_study::study::{StudyOutcome, StudyProgress};
 
 pyo3::create_exception!(
     _riserdyn,
@@ -296,12 +300,7 @@ fn run(
         )));
     }
     let sim = Simulation::new(&loaded.case).map_err(|e| CaseError::new_err(e.to_string()))?;
-    let layout = ResultsLayout {
-        case_name: loaded.case.name.clone(),
-        arc_length_node: sim.arc_lengths(),
-        planned_records: usize::try_from(sim.output_times().total()).unwrap_or(0),
-        contents: loaded.case.contents.flow().is_some(),
-    };
+    let layout = riserdyn_study::run::layout_of(loaded, &sim);
     let stop = AtomicBool::new(false);
     let mut collect = Collect {
         rows: Vec::with_capacity(layout.planned_records),
@@ -478,6 +477,188 @@ fn modes(py: Python<'_>, case: &Case, count: usize) -> PyResult<Py<PyDict>> {
     Ok(d.unbind())
 }
 
+/// A study's progress as counters the calling thread reads: its worker threads only
+/// add to them.
+#[derive(Default)]
+struct StudyCounters {
+    cases: AtomicUsize,
+    done: AtomicUsize,
+    /// Simulated seconds of all cases, and those done so far (f64 bits).
+    total: AtomicU64,
+    simulated: AtomicU64,
+}
+
+impl StudyProgress for StudyCounters {
+    fn begin(&self, cases: usize, simulated: f64) {
+        self.cases.store(cases, Ordering::Relaxed);
+        self.total.store(simulated.to_bits(), Ordering::Relaxed);
+    }
+
+    fn cases(&self, done: usize, _running: usize) {
+        self.done.store(done, Ordering::Relaxed);
+    }
+
+    fn simulated(&self, dt: f64) {
+        let _ = self
+            .simulated
+            .fetch_update(Ordering::Relaxed, Ordering::Relaxed, |bits| {
+                Some((f64::from_bits(bits) + dt).to_bits())
+            });
+    }
+}
+
+/// The Python exception for a study that did not run.
+fn study_error(e: ExecuteError) -> PyErr {
+    match &e {
+        ExecuteError::Refused(_) => CaseError::new_err(e.to_string()),
+        ExecuteError::Unusual { .. } => {
+            CaseError::new_err(format!("{e}\n(force=True runs the case anyway)"))
+        }
+        ExecuteError::Failed(_) => SimulationError::new_err(e.to_string()),
+        ExecuteError::Io { .. } => PyOSError::new_err(e.to_string()),
+    }
+}
+
+/// What a study run or merge returns: its name, where its results and report are, its
+/// cases and whether it was cut short.
+fn study_dict<'py>(
+    py: Python<'py>,
+    out: &std::path::Path,
+    outcome: &StudyOutcome,
+    report: Option<PathBuf>,
+    shard: Option<Shard>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("name", &outcome.name)?;
+    d.set_item("title", &outcome.title)?;
+    d.set_item("out", out)?;
+    d.set_item("report", report)?;
+    d.set_item(
+        "cases",
+        outcome
+            .cases
+            .iter()
+            .map(|c| c.name.clone())
+            .collect::<Vec<_>>(),
+    )?;
+    d.set_item(
+        "errors",
+        outcome
+            .cases
+            .iter()
+            .filter_map(|c| c.error.as_ref().map(|e| (c.name.clone(), e.clone())))
+            .collect::<Vec<_>>(),
+    )?;
+    d.set_item("interrupted", outcome.interrupted)?;
+    d.set_item("shard", shard.map(|s| (s.index, s.count)))?;
+    d.set_item("wall_time_s", outcome.wall_time)?;
+    d.set_item("jobs", outcome.jobs)?;
+    Ok(d)
+}
+
+/// Runs a study (a built-in name or a study file) into `out` (default
+/// `study-<name>`), as `riserdyn study` does, with the GIL released: `jobs` cases at
+/// once, only shard `(i, n)` if given. Ctrl-C stops the running cases at their next
+/// output time (KeyboardInterrupt, with the dict in `.results`); `progress(simulated,
+/// total)` (s) is called about every 0.1 s.
+#[pyfunction]
+#[pyo3(signature = (study, out = None, jobs = None, shard = None, force = false, progress = None))]
+fn study(
+    py: Python<'_>,
+    study: String,
+    out: Option<PathBuf>,
+    jobs: Option<usize>,
+    shard: Option<(usize, usize)>,
+    force: bool,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<Py<PyDict>> {
+    let out = match out {
+        Some(out) => out,
+        None => execute::default_out(&study).map_err(study_error)?,
+    };
+    let shard = shard
+        .map(|(i, n)| Shard::parse(&format!("{i}/{n}")))
+        .transpose()
+        .map_err(|e| CaseError::new_err(e.replace("--shard", "shard")))?;
+    let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let options = execute::Options { jobs, force, shard };
+    let stop = Arc::new(AtomicBool::new(false));
+    let counters = Arc::new(StudyCounters::default());
+    // The study runs on its own thread; this one, the caller's (the only one that sees
+    // signals), waits on it with the GIL released and takes it back every interval.
+    let worker = {
+        let (out, stop, counters) = (out.clone(), Arc::clone(&stop), Arc::clone(&counters));
+        std::thread::spawn(move || execute::run(&study, &out, options, &*counters, &stop))
+    };
+    let mut raised: Option<PyErr> = None;
+    while !worker.is_finished() {
+        py.detach(|| {
+            let start = Instant::now();
+            while !worker.is_finished() && start.elapsed() < CHECK_INTERVAL {
+                std::thread::sleep(Duration::from_millis(5));
+            }
+        });
+        if worker.is_finished() || raised.is_some() {
+            continue;
+        }
+        let checked = py.check_signals().and_then(|()| match &progress {
+            Some(p) => {
+                let done = f64::from_bits(counters.simulated.load(Ordering::Relaxed));
+                let total = f64::from_bits(counters.total.load(Ordering::Relaxed));
+                p.call1(py, (done, total)).map(|_| ())
+            }
+            None => Ok(()),
+        });
+        if let Err(e) = checked {
+            raised = Some(e);
+            stop.store(true, Ordering::Relaxed);
+        }
+    }
+    let finished = worker
+        .join()
+        .map_err(|_| SimulationError::new_err("the study's thread panicked"))?
+        .map_err(study_error)?;
+    let (outcome, report, interrupted) = match &finished {
+        Finished::Report { outcome, report } => (outcome, Some(report.clone()), false),
+        Finished::Shard { outcome, .. } => (outcome, None, false),
+        Finished::Interrupted { outcome, .. } => (outcome, None, true),
+    };
+    let d = study_dict(py, &out, outcome, report, shard)?;
+    match (raised, interrupted) {
+        (None, false) => Ok(d.unbind()),
+        (Some(e), _) => {
+            let _ = e.value(py).setattr("results", &d);
+            Err(e)
+        }
+        (None, true) => {
+            let e = PyKeyboardInterrupt::new_err("interrupted");
+            let _ = e.value(py).setattr("results", &d);
+            Err(e)
+        }
+    }
+}
+
+/// The report of a study run in shards whose results are in `dirs`, into `out/study`
+/// (default: the first directory), as `riserdyn study merge` does.
+#[pyfunction]
+#[pyo3(signature = (dirs, out = None))]
+fn merge_study(py: Python<'_>, dirs: Vec<PathBuf>, out: Option<PathBuf>) -> PyResult<Py<PyDict>> {
+    let out = out
+        .or_else(|| dirs.first().cloned())
+        .ok_or_else(|| CaseError::new_err("merge_study needs the shards' directories"))?;
+    let (outcome, report) = py
+        .detach(|| execute::merge(&dirs, &out))
+        .map_err(study_error)?;
+    Ok(study_dict(py, &out, &outcome, Some(report), None)?.unbind())
+}
+
+/// The names of a study's cases, in study order.
+#[pyfunction]
+#[pyo3(signature = (study, force = false))]
+fn study_cases(study: &str, force: bool) -> PyResult<Vec<String>> {
+    execute::case_names(study, force).map_err(study_error)
+}
+
 /// The native module `riserdyn._riserdyn`.
 #[pymodule]
 fn _riserdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -485,6 +666,9 @@ fn _riserdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(statics, m)?)?;
     m.add_function(wrap_pyfunction!(modes, m)?)?;
+    m.add_function(wrap_pyfunction!(study, m)?)?;
+    m.add_function(wrap_pyfunction!(merge_study, m)?)?;
+    m.add_function(wrap_pyfunction!(study_cases, m)?)?;
     m.add("CaseError", m.py().get_type::<CaseError>())?;
     m.add("SimulationError", m.py().get_type::<SimulationError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

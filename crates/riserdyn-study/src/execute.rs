@@ -97,6 +97,18 @@ pub fn default_out(study: &str) -> Result<PathBuf, ExecuteError> {
     Ok(PathBuf::from(format!("study-{}", loaded.name)))
 }
 
+/// The names of the cases of `study` (a built-in name or a study file), in study order:
+/// what a scheduler hands out as shards k/N of one case each.
+pub fn case_names(study: &str, force: bool) -> Result<Vec<String>, ExecuteError> {
+    let limit = if force {
+        CaseLimit::Unlimited
+    } else {
+        CaseLimit::Capped
+    };
+    let loaded = load_study(study, limit).map_err(|e| ExecuteError::Refused(e.to_string()))?;
+    Ok(loaded.cases.into_iter().map(|c| c.name).collect())
+}
+
 /// Runs the study `study` (a built-in name or a study file) into `out` with `options`,
 /// telling `progress` how it goes; `stop` turning true ends the running cases at their
 /// next output time (their files finished) and starts no more.

@@ -11,6 +11,10 @@ Mossa's 2-D lumped-mass model, with what riser engineers expect beyond it).
 Cases are validated by the same code as the command's case files: a bad key or value
 raises `CaseError` with the key, the value and the line. SI units throughout; the model
 is described in the repository's docs/model.md.
+
+Studies run as `riserdyn study` runs them: `riserdyn.study("paper", out="study-paper")`
+writes each case's results and the report; `riserdyn.dask.run_study` hands the cases to
+a Dask cluster instead.
 """
 
 from __future__ import annotations
@@ -19,11 +23,12 @@ from typing import Any, Callable, Dict, Optional
 
 import numpy as np
 
-from ._riserdyn import Case, CaseError, SimulationError, __version__, modes, statics
+from ._riserdyn import (Case, CaseError, SimulationError, __version__, merge_study, modes,
+                        statics, study, study_cases)
 from ._riserdyn import run as _run
 
 __all__ = ["Case", "CaseError", "SimulationError", "Results", "run", "statics", "modes",
-           "__version__"]
+           "study", "merge_study", "study_cases", "__version__"]
 
 
 class Results:
