@@ -17,8 +17,9 @@ use clap::{Parser, Subcommand};
 use riserdyn::environment::Wave;
 use riserdyn::Simulation;
 use riserdyn_io::case::{default_case_text, load_case_file, load_case_str, LoadedCase};
+use riserdyn_io::results::summary::RunStatus;
 use riserdyn_io::results::ResultsWriter;
-use riserdyn_study::run::{layout_of, planned, summary, Ended, Status};
+use riserdyn_study::run::{layout_of, planned, summary, Ended};
 use riserdyn_study::{execute, modal, resources, shards, study};
 
 #[derive(Parser)]
@@ -315,15 +316,15 @@ fn run(
         out.display()
     );
     match (ended.status, ended.error) {
-        (Status::Completed, _) => {
+        (RunStatus::Completed, _) => {
             println!("{line}");
             Ok(())
         }
-        (Status::Interrupted, _) => Err(Failure {
+        (RunStatus::Interrupted, _) => Err(Failure {
             code: stop.exit_code().unwrap_or(130),
             error: anyhow::anyhow!("interrupted: {line}"),
         }),
-        (Status::Failed, error) => Err(Failure {
+        (RunStatus::Failed, error) => Err(Failure {
             code: 1,
             error: anyhow::anyhow!(
                 "{}\n(results up to t = {} s kept: {line})",

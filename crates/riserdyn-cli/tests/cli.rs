@@ -463,3 +463,23 @@ fn modes_prints_frequencies_and_writes_the_shapes() {
         );
     }
 }
+
+#[test]
+fn summary_json_reads_back_as_its_schema() {
+    use riserdyn_io::results::summary::{RunStatus, RunSummary};
+    let dir = tempfile::tempdir().unwrap();
+    let o = riserdyn(
+        dir.path(),
+        &["run", "--out", "r", "--quiet", "--set", "simulation.duration=2"],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(dir.path().join("r/summary.json")).unwrap();
+    let s: RunSummary = serde_json::from_str(&text).unwrap();
+    assert_eq!(s.status, RunStatus::Completed);
+    assert_eq!((s.end_time_s, s.program.as_str()), (2.0, "riserdyn"));
+    assert_eq!(s.timeseries_columns.len(), 10);
+    assert!(s.steps > 0 && s.force_evaluations >= s.steps && s.irregular_sea.is_none());
+    // Written back, the same file (the schema has every key, in the file's order).
+    let again = serde_json::to_string_pretty(&s).unwrap() + "\n";
+    assert_eq!(again, text);
+}

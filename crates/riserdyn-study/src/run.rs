@@ -5,8 +5,10 @@
 use riserdyn::environment::Wave;
 use riserdyn::{RunFailure, RunReport, Simulation, SimulationError};
 use riserdyn_io::case::LoadedCase;
+use riserdyn_io::results::summary::{
+    Column, InitialCatenary, IrregularSea, RunStatus, RunSummary, WarningEntry,
+};
 use riserdyn_io::results::ResultsLayout;
-use serde_json::json;
 
 use crate::resources::Planned;
 
@@ -36,33 +38,11 @@ pub fn planned<'a>(
     }
 }
 
-/// How a run ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Status {
-    /// It reached its duration.
-    Completed,
-    /// An error stopped it (divergence, a results file).
-    Failed,
-    /// A stop request ended it at an output time.
-    Interrupted,
-}
-
-impl Status {
-    /// The name in summary.json: `completed`, `failed`, `interrupted`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Status::Completed => "completed",
-            Status::Failed => "failed",
-            Status::Interrupted => "interrupted",
-        }
-    }
-}
-
 /// A run's end: its status, its work and the error that stopped it.
 #[derive(Clone, Debug)]
 pub struct Ended {
     /// How it ended.
-    pub status: Status,
+    pub status: RunStatus,
     /// The work done and the samples recorded.
     pub report: RunReport,
     /// The error that stopped it, if any.
@@ -74,14 +54,14 @@ impl Ended {
     pub fn of(outcome: &Result<RunReport, RunFailure>) -> Self {
         match outcome {
             Ok(r) => Self {
-                status: Status::Completed,
+                status: RunStatus::Completed,
                 report: *r,
                 error: None,
             },
             Err(f) => Self {
                 status: match f.error {
-                    SimulationError::Interrupted { .. } => Status::Interrupted,
-                    _ => Status::Failed,
+                    SimulationError::Interrupted { .. } => RunStatus::Interrupted,
+                    _ => RunStatus::Failed,
                 },
                 report: f.report,
                 error: Some(f.error.to_string()),
@@ -92,67 +72,70 @@ impl Ended {
 
 /// The `summary.json` of a run of `sim` (case `loaded`) that `ended` after `wall` s of
 /// wall time.
-pub fn summary(
-    loaded: &LoadedCase,
-    sim: &Simulation,
-    ended: &Ended,
-    wall: f64,
-) -> serde_json::Value {
+pub fn summary(loaded: &LoadedCase, sim: &Simulation, ended: &Ended, wall: f64) -> RunSummary {
     let c = sim.catenary();
     let report = &ended.report;
-    json!({
-        "program": "riserdyn",
-        "version": env!("CARGO_PKG_VERSION"),
-        "status": ended.status.name(),
-        "error": ended.error,
-        "warnings": sim
-            .warnings()
-            .iter()
-            .map(|w| json!({"kind": w.kind.name(), "key": w.key, "message": w.message}))
-            .collect::<Vec<_>>(),
-        "case_origin": loaded.origin,
-        "overrides": loaded.overrides,
-        "case": loaded.resolved,
-        "elements": sim.system().elements(),
-        "wall_time_s": wall,
-        "steps": report.statistics.steps,
-        "rejected_steps": report.statistics.rejected_steps,
-        "force_evaluations": report.statistics.force_evaluations,
-        "newton_iterations": report.statistics.newton_iterations,
-        "factorizations": report.statistics.factorizations,
-        "outputs": report.outputs,
-        "end_time_s": report.end_time,
-        "time_step_s": report.time_step,
-        "timeseries_columns": riserdyn_io::results::csv::COLUMNS
+    let statistics = report.statistics;
+    RunSummary {
+        case: loaded.resolved.clone(),
+        case_origin: loaded.origin.clone(),
+        elements: sim.system().elements(),
+        end_time_s: report.end_time,
+        error: ended.error.clone(),
+        factorizations: statistics.factorizations,
+        force_evaluations: statistics.force_evaluations,
+        initial_catenary: InitialCatenary {
+            bottom_tension_n: c.bottom_tension(),
+            horizontal_tension_n: c.horizontal_tension(),
+            laid_length_m: c.laid_length(),
+            top_tension_n: c.top_tension(),
+        },
+        irregular_sea: irregular_sea(sim),
+        newton_iterations: statistics.newton_iterations,
+        outputs: report.outputs,
+        overrides: loaded.overrides.clone(),
+        program: "riserdyn".into(),
+        rejected_steps: statistics.rejected_steps,
+        status: ended.status,
+        steps: statistics.steps,
+        time_step_s: report.time_step,
+        timeseries_columns: riserdyn_io::results::csv::COLUMNS
             .iter()
             .zip(riserdyn_io::results::csv::UNITS)
-            .map(|(name, unit)| json!({"name": name, "unit": unit}))
-            .collect::<Vec<_>>(),
-        "initial_catenary": {
-            "horizontal_tension_n": c.horizontal_tension(),
-            "top_tension_n": c.top_tension(),
-            "bottom_tension_n": c.bottom_tension(),
-            "laid_length_m": c.laid_length(),
-        },
-        "irregular_sea": irregular_sea(sim),
-    })
+            .map(|(name, unit)| Column {
+                name: name.to_string(),
+                unit: unit.to_string(),
+            })
+            .collect(),
+        version: env!("CARGO_PKG_VERSION").into(),
+        wall_time_s: wall,
+        warnings: sim
+            .warnings()
+            .iter()
+            .map(|w| WarningEntry {
+                key: w.key.clone(),
+                kind: w.kind.name().into(),
+                message: w.message.clone(),
+            })
+            .collect(),
+    }
 }
 
-/// What an irregular sea became (null otherwise): its components, their significant
+/// What an irregular sea became (None otherwise): its components, their significant
 /// height and frequencies, and the fast kinematics' grid step and lattice spacing.
-fn irregular_sea(sim: &Simulation) -> serde_json::Value {
+fn irregular_sea(sim: &Simulation) -> Option<IrregularSea> {
     match sim.system().environment().wave() {
         Some(Wave::Irregular(w)) => {
             let (lo, hi) = w.frequencies();
-            json!({
-                "components": w.len(),
-                "significant_height_of_components_m": w.significant_height(),
-                "lowest_frequency_hz": lo,
-                "highest_frequency_hz": hi,
-                "kinematics_interval_s": w.interval(),
-                "kinematics_cell_m": w.cell(),
+            Some(IrregularSea {
+                components: w.len(),
+                highest_frequency_hz: hi,
+                kinematics_cell_m: w.cell(),
+                kinematics_interval_s: w.interval(),
+                lowest_frequency_hz: lo,
+                significant_height_of_components_m: w.significant_height(),
             })
         }
-        _ => serde_json::Value::Null,
+        _ => None,
     }
 }

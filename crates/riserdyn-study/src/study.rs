@@ -18,7 +18,8 @@ use riserdyn_io::study::{Study, StudyCase};
 
 use crate::forcing::forcing_frequencies;
 use crate::modal::ModalAnalysis;
-use crate::run::{layout_of, planned, summary, Ended, Status};
+use crate::run::{layout_of, planned, summary, Ended};
+use riserdyn_io::results::summary::RunStatus;
 
 /// What a study reports while it runs, for a front end to show (a progress bar, a
 /// notebook widget); every method does nothing unless overridden. Called from the
@@ -150,12 +151,12 @@ fn run_case(
         collected,
         report: ended.report,
         error: ended.error,
-        interrupted: ended.status == Status::Interrupted,
+        interrupted: ended.status == RunStatus::Interrupted,
         warnings: sim.warnings().iter().map(ToString::to_string).collect(),
         wall_time,
         arc_length_node: sim.arc_lengths(),
         laid_length: sim.catenary().laid_length(),
-        modal: if study.modes > 0 && ended.status != Status::Interrupted {
+        modal: if study.modes > 0 && ended.status != RunStatus::Interrupted {
             crate::modal::analyse(sim, study.modes)
         } else {
             Err("not asked for (modes = 0 in the study file)".into())

@@ -197,7 +197,7 @@ impl ResultsWriter {
     /// `fields.nc`, writes `summary.json`, removes the staging directory. Fails,
     /// leaving the earlier results and the staged files, if a
     /// [`record`](Recorder::record) failed while writing.
-    pub fn finish(self, summary: &serde_json::Value) -> io::Result<()> {
+    pub fn finish(self, summary: &impl serde::Serialize) -> io::Result<()> {
         if let Some(failure) = &self.failure {
             return Err(io::Error::other(format!(
                 "writing results failed ({failure}); the earlier results in {} are kept, \
