@@ -470,7 +470,14 @@ fn summary_json_reads_back_as_its_schema() {
     let dir = tempfile::tempdir().unwrap();
     let o = riserdyn(
         dir.path(),
-        &["run", "--out", "r", "--quiet", "--set", "simulation.duration=2"],
+        &[
+            "run",
+            "--out",
+            "r",
+            "--quiet",
+            "--set",
+            "simulation.duration=2",
+        ],
     );
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(dir.path().join("r/summary.json")).unwrap();

@@ -3,5 +3,7 @@
 //! front end can use them).
 
 pub mod collect;
+pub mod fatigue;
+pub mod rainflow;
 pub mod spectrum;
 pub mod stats;
