@@ -10,7 +10,6 @@ mod stop;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::time::Instant;
 
 use anyhow::Context;
 use clap::{Parser, Subcommand};
@@ -19,7 +18,7 @@ use riserdyn::Simulation;
 use riserdyn_io::case::{default_case_text, load_case_file, load_case_str, LoadedCase};
 use riserdyn_io::results::summary::RunStatus;
 use riserdyn_io::results::ResultsWriter;
-use riserdyn_study::run::{layout_of, planned, summary, Ended};
+use riserdyn_study::run::{layout_of, planned, run_into};
 use riserdyn_study::{execute, modal, resources, shards, study};
 
 #[derive(Parser)]
@@ -295,17 +294,12 @@ fn run(
         .context("installing the SIGINT/SIGTERM handlers")
         .map_err(io)?;
     let writer = ResultsWriter::create(out, &layout).map_err(output_failure)?;
-    let mut recorder = progress::WithProgress::new(writer, loaded.case.simulation.duration, quiet);
-    let start = Instant::now();
-    let outcome = sim.run_until(&mut recorder, stop.flag());
-    let wall = start.elapsed().as_secs_f64();
-    let writer = recorder.finish();
-    let ended = Ended::of(&outcome);
-    let summary = summary(&loaded, &sim, &ended, wall);
-    writer
-        .finish(&summary)
+    let mut bar = progress::RunBar::new(loaded.case.simulation.duration, quiet);
+    let end = run_into(&loaded, &sim, writer, &layout, &mut bar, stop.flag())
         .with_context(|| format!("writing results into {}", out.display()))
         .map_err(io)?;
+    bar.finish();
+    let (ended, wall) = (end.ended, end.wall_time);
     let s = ended.report.statistics;
     let line = format!(
         "{} s simulated in {wall:.2} s wall: {} steps, {} rejected, {} force evaluations; results in {}",

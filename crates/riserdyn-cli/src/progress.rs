@@ -1,5 +1,5 @@
-//! Progress bars on stderr when it is a terminal: a recorder wrapper for one run
-//! (simulated time, its rate, ETA), and a study's ([`StudyBar`]).
+//! Progress bars on stderr when it is a terminal: a run's, a recorder beside the
+//! results ([`RunBar`]: simulated time, its rate, ETA), and a study's ([`StudyBar`]).
 
 use std::io::IsTerminal;
 use std::time::Instant;
@@ -8,9 +8,9 @@ use indicatif::{ProgressBar, ProgressStyle};
 use riserdyn::output::{RecordError, Recorder, Sample};
 use riserdyn_study::study::StudyProgress;
 
-/// Passes samples to `inner` and advances a progress bar in simulated milliseconds.
-pub struct WithProgress<R> {
-    inner: R,
+/// A run's bar: simulated milliseconds, the rate and the ETA; hidden when `quiet` or
+/// stderr is not a terminal.
+pub struct RunBar {
     bar: Option<ProgressBar>,
     /// Simulated duration, s.
     duration: f64,
@@ -18,10 +18,9 @@ pub struct WithProgress<R> {
     start: Instant,
 }
 
-impl<R: Recorder> WithProgress<R> {
-    /// Wraps `inner` for a run of `duration` s; no bar when `quiet` or stderr is not a
-    /// terminal.
-    pub fn new(inner: R, duration: f64, quiet: bool) -> Self {
+impl RunBar {
+    /// A bar for a run of `duration` s.
+    pub fn new(duration: f64, quiet: bool) -> Self {
         let bar = (!quiet && std::io::stderr().is_terminal()).then(|| {
             let bar = ProgressBar::new((duration * 1e3).round() as u64);
             bar.set_style(
@@ -31,25 +30,22 @@ impl<R: Recorder> WithProgress<R> {
             bar
         });
         Self {
-            inner,
             bar,
             duration,
             start: Instant::now(),
         }
     }
 
-    /// Removes the bar and returns the wrapped recorder.
-    pub fn finish(self) -> R {
+    /// Removes the bar.
+    pub fn finish(self) {
         if let Some(bar) = self.bar {
             bar.finish_and_clear();
         }
-        self.inner
     }
 }
 
-impl<R: Recorder> Recorder for WithProgress<R> {
+impl Recorder for RunBar {
     fn record(&mut self, sample: &Sample<'_>) -> Result<(), RecordError> {
-        self.inner.record(sample)?;
         if let Some(bar) = &self.bar {
             bar.set_position((sample.time * 1e3).round() as u64);
             let wall = self.start.elapsed().as_secs_f64();

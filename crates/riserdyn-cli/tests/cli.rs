@@ -490,3 +490,104 @@ fn summary_json_reads_back_as_its_schema() {
     let again = serde_json::to_string_pretty(&s).unwrap() + "\n";
     assert_eq!(again, text);
 }
+
+#[test]
+fn fatigue_settings_out_of_range_are_refused_with_key_and_value() {
+    let dir = tempfile::tempdir().unwrap();
+    for (sets, parts) in [
+        (
+            vec!["fatigue.curve=D-seawater-cp", "fatigue.scf=0"],
+            vec!["fatigue.scf", "0", "> 0"],
+        ),
+        (
+            vec!["fatigue.curve=D-air", "fatigue.dff=-3"],
+            vec!["fatigue.dff", "-3", "> 0"],
+        ),
+        (
+            vec!["fatigue.curve=X-air"],
+            vec![
+                "fatigue.curve",
+                "\"X-air\"",
+                "unknown S-N curve",
+                "D-seawater-cp",
+                "W3-air",
+            ],
+        ),
+        (
+            vec!["fatigue.curve=D-air", "fatigue.start_time=400"],
+            vec!["fatigue.start_time", "400", "below simulation.duration"],
+        ),
+        (
+            vec!["fatigue.curve=D-air", "fatigue.knees=[1e6]"],
+            vec!["fatigue.knees", "\"user\" only"],
+        ),
+        (
+            vec![
+                "fatigue.curve=user",
+                "fatigue.segments=[[12, 3], [16, 5]]",
+                "fatigue.knees=[]",
+            ],
+            vec!["fatigue.knees", "one fewer than fatigue.segments"],
+        ),
+    ] {
+        let mut args = vec!["check"];
+        for s in &sets {
+            args.extend(["--set", s]);
+        }
+        let o = riserdyn(dir.path(), &args);
+        assert_refused(&o, &parts);
+    }
+}
+
+#[test]
+fn a_run_with_fatigue_writes_its_table_and_worst_point() {
+    use riserdyn_io::results::summary::RunSummary;
+    let dir = tempfile::tempdir().unwrap();
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "run",
+            "--out",
+            "r",
+            "--quiet",
+            "--set",
+            "simulation.duration=30",
+        ];
+        for s in extra {
+            args.extend(["--set", s]);
+        }
+        let o = riserdyn(dir.path(), &args);
+        assert!(o.status.success(), "{}", stderr(&o));
+    };
+    run(&[
+        "fatigue.curve=D-seawater-cp",
+        "fatigue.scf=1.3",
+        "fatigue.start_time=10",
+    ]);
+    let table = std::fs::read_to_string(dir.path().join("r/fatigue.csv")).unwrap();
+    let mut lines = table.lines();
+    assert_eq!(
+        lines.next(),
+        Some("element,arc_length,damage_plus,damage_minus,damage_max,life_years")
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 80);
+    let summary: RunSummary =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("r/summary.json")).unwrap())
+            .unwrap();
+    let f = summary.fatigue.expect("a fatigue summary");
+    assert_eq!(
+        (f.curve.as_str(), f.scf, f.window_s),
+        ("D-seawater-cp", 1.3, 20.0)
+    );
+    let worst = &rows[f.worst_element];
+    assert_eq!((worst[1], worst[4]), (f.worst_arc_length_m, f.damage_max));
+    assert!(rows
+        .iter()
+        .all(|r| r[4] <= f.damage_max && r[4] == r[2].max(r[3])));
+    assert!(f.damage_max > 0.0 && f.cycles_counted > 0.0);
+    // A run without [fatigue] into the same directory leaves no stale table.
+    run(&[]);
+    assert!(!dir.path().join("r/fatigue.csv").exists());
+}

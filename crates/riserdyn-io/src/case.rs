@@ -26,10 +26,10 @@ use std::sync::Arc;
 
 use miette::{LabeledSpan, NamedSource, SourceSpan};
 use riserdyn::model::{
-    AxialDamping, CarriedPins, Case, Contents, Current, Discretisation, Ends, Flow, HarmonicMotion,
-    Integrator, IrregularSea, Mesh, MotionSample, Rao, Riser, Sea, Seabed, Section, Simulation,
-    SlugModel, SlugPhase, Start, Stretching, Vessel, VesselMotion, WaveComponent, WaveKind,
-    WaveSpectrum, WaveTheory, Waves,
+    AxialDamping, CarriedPins, Case, Contents, Current, Discretisation, Ends, Fatigue, Flow,
+    HarmonicMotion, Integrator, IrregularSea, Mesh, MotionSample, Rao, Riser, Sea, Seabed, Section,
+    Simulation, SlugModel, SlugPhase, Start, Stretching, Vessel, VesselMotion, WaveComponent,
+    WaveKind, WaveSpectrum, WaveTheory, Waves,
 };
 use riserdyn::Vec2;
 use serde::{Deserialize, Serialize};
@@ -72,6 +72,12 @@ pub mod defaults {
     pub const SEABED_FRICTION_COEFFICIENT: f64 = 0.5;
     /// `seabed.friction_velocity`, m/s.
     pub const SEABED_FRICTION_VELOCITY: f64 = 0.01;
+    /// `fatigue.scf`: no stress concentration (a plain pipe; a weld's SCF is the
+    /// user's to give).
+    pub const FATIGUE_SCF: f64 = 1.0;
+    /// `fatigue.dff`: no design factor (the life as computed; DNV-OS-F201's 3, 6 or 10
+    /// by safety class are the user's to give).
+    pub const FATIGUE_DFF: f64 = 1.0;
     /// `contents.liquid_density` (slug), kg/m³, paper section 4.
     pub const LIQUID_DENSITY: f64 = 900.0;
     /// `contents.gas_density` (slug), kg/m³, paper section 4.
@@ -687,6 +693,35 @@ const KEYS: &[(&str, &str)] = &[
     ),
     ("simulation.courant", "a number in (0, 1] (rk4)"),
     ("simulation.start", "one of \"static\", \"catenary\""),
+    ("fatigue", "a table [fatigue]"),
+    (
+        "fatigue.curve",
+        "a DNV-RP-C203 S-N curve, <B1|B2|C|C1|C2|D|E|F|F1|F3|G|W1|W2|W3>-<air|seawater-cp> \
+         (e.g. \"D-seawater-cp\"), or \"user\" (with fatigue.segments and fatigue.knees)",
+    ),
+    (
+        "fatigue.scf",
+        "a number > 0, the stress concentration factor (-)",
+    ),
+    ("fatigue.dff", "a number > 0, the design fatigue factor (-)"),
+    (
+        "fatigue.start_time",
+        "a number ≥ 0 below simulation.duration: samples before it are not counted (s)",
+    ),
+    (
+        "fatigue.segments",
+        "an array of [log10 a, m] pairs, from the fewest cycles to the most (stress range \
+         in MPa) (curve = \"user\")",
+    ),
+    (
+        "fatigue.knees",
+        "an array of cycle counts where each segment after the first takes over \
+         (curve = \"user\")",
+    ),
+    (
+        "fatigue.thickness_exponent",
+        "a number ≥ 0, the exponent k of the thickness effect (-) (curve = \"user\")",
+    ),
 ];
 
 /// The key without array indices: `current.profile[2][0]` → `current.profile`,
@@ -1041,6 +1076,49 @@ pub(crate) struct RawCase {
     contents: RawContents,
     #[serde(default)]
     simulation: RawSimulation,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    fatigue: Option<RawFatigue>,
+}
+
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawFatigue {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    curve: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    scf: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    dff: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    start_time: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    segments: Option<Vec<Pair>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    knees: Option<Vec<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    thickness_exponent: Option<f64>,
+}
+
+impl RawFatigue {
+    /// The settings as a case file writes them, every key resolved.
+    fn resolved(f: &Fatigue) -> Self {
+        let user = f.curve.name == "user";
+        Self {
+            curve: Some(f.curve.name.clone()),
+            scf: Some(f.scf),
+            dff: Some(f.dff),
+            start_time: Some(f.start_time),
+            segments: user.then(|| {
+                f.curve
+                    .segments
+                    .iter()
+                    .map(|s| Numbers([s.log_a, s.m]))
+                    .collect()
+            }),
+            knees: user.then(|| f.curve.knees.clone()),
+            thickness_exponent: user.then_some(f.curve.thickness_exponent),
+        }
+    }
 }
 
 #[derive(Debug, Default, Deserialize, Serialize)]
@@ -2043,6 +2121,7 @@ impl RawCase {
             }),
             contents: RawContents::resolved(&case.contents),
             simulation,
+            fatigue: case.fatigue.as_ref().map(RawFatigue::resolved),
         }
     }
 }
@@ -2186,6 +2265,61 @@ impl Conversion {
 
     /// The waves of the chosen kind, with its defaults; every key given that does not
     /// apply to the kind is a problem.
+    /// The `[fatigue]` section: a DNV-RP-C203 curve by name or the user's segments and
+    /// knees; SCF and DFF 1 and the start time 0 by default.
+    fn fatigue(&mut self, f: RawFatigue) -> Fatigue {
+        use riserdyn::post::fatigue::{Segment, SnCurve};
+        let name = self.required("fatigue.curve", f.curve, "user".to_string());
+        let user_keys = [
+            ("fatigue.segments", f.segments.is_some()),
+            ("fatigue.knees", f.knees.is_some()),
+            ("fatigue.thickness_exponent", f.thickness_exponent.is_some()),
+        ];
+        let curve = if name == "user" {
+            let segments = self.required("fatigue.segments", f.segments, Vec::new());
+            SnCurve {
+                name,
+                segments: segments
+                    .into_iter()
+                    .map(|Numbers([log_a, m])| Segment { log_a, m })
+                    .collect(),
+                knees: self.required("fatigue.knees", f.knees, Vec::new()),
+                thickness_exponent: f.thickness_exponent.unwrap_or(0.0),
+            }
+        } else {
+            for (key, given) in user_keys {
+                if given {
+                    self.problems.push(Problem {
+                        key: key.to_string(),
+                        value: None,
+                        message: format!(
+                            "applies to fatigue.curve = \"user\" only, not \"{name}\""
+                        ),
+                        location: Location::Unknown,
+                    });
+                }
+            }
+            SnCurve::dnv(&name).unwrap_or_else(|| {
+                self.problems.push(Problem {
+                    key: "fatigue.curve".to_string(),
+                    value: Some(format!("\"{name}\"")),
+                    message: format!(
+                        "unknown S-N curve; expected \"user\" or one of {}",
+                        SnCurve::dnv_names().join(", ")
+                    ),
+                    location: Location::Unknown,
+                });
+                SnCurve::dnv("D-air").expect("a DNV curve")
+            })
+        };
+        Fatigue {
+            curve,
+            scf: f.scf.unwrap_or(defaults::FATIGUE_SCF),
+            dff: f.dff.unwrap_or(defaults::FATIGUE_DFF),
+            start_time: f.start_time.unwrap_or(0.0),
+        }
+    }
+
     fn waves(&mut self, w: RawWaves) -> Waves {
         use RawWaveKind::*;
         let kind = w.kind.unwrap_or(Regular);
@@ -2599,6 +2733,7 @@ impl RawCase {
             },
         };
 
+        let fatigue = raw.fatigue.map(|f| c.fatigue(f));
         let case = Case {
             name: raw.name.unwrap_or_else(|| defaults::NAME.to_string()),
             riser,
@@ -2609,6 +2744,7 @@ impl RawCase {
             seabed,
             contents,
             simulation,
+            fatigue,
         };
         let is_given = |key: &str| given.iter().any(|g| g == key);
         if let Err(invalid) = case.validate() {
@@ -2789,6 +2925,7 @@ output_interval = 0.1
                 },
                 start: Start::Static,
             },
+            fatigue: None,
         };
         let case = &loaded.case;
         assert_eq!(case.name, expected.name);
@@ -3107,10 +3244,20 @@ output_interval = 0.1
                 "waves.component_table=[[1, 8, 0.5]]",
             ],
         ];
+        let fatigue_variants: [&[&str]; 2] = [
+            &["fatigue.curve=\"D-air\""],
+            &[
+                "fatigue.curve=\"user\"",
+                "fatigue.segments=[[12, 3], [16, 5]]",
+                "fatigue.knees=[1e6]",
+                "fatigue.thickness_exponent=0.1",
+            ],
+        ];
         for overrides in CONTENTS_VARIANTS
             .iter()
             .chain(&riser_variants)
             .chain(&wave_variants)
+            .chain(&fatigue_variants)
         {
             let loaded = load(&text, overrides).unwrap();
             let resolved = serde_json::to_value(RawCase::resolved(&loaded.case)).unwrap();

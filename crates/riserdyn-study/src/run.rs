@@ -2,13 +2,19 @@
 //! and its `summary.json`. The command's `riserdyn run` and every case of a study use
 //! these, so that a case's files are the same whichever ran it.
 
+use std::sync::atomic::AtomicBool;
+use std::time::Instant;
+
 use riserdyn::environment::Wave;
+use riserdyn::output::Recorder;
+use riserdyn::post::collect::Tee;
+use riserdyn::post::fatigue::{FatigueRecorder, FatigueResult, FIBRES};
 use riserdyn::{RunFailure, RunReport, Simulation, SimulationError};
 use riserdyn_io::case::LoadedCase;
 use riserdyn_io::results::summary::{
-    Column, InitialCatenary, IrregularSea, RunStatus, RunSummary, WarningEntry,
+    Column, FatigueSummary, InitialCatenary, IrregularSea, RunStatus, RunSummary, WarningEntry,
 };
-use riserdyn_io::results::ResultsLayout;
+use riserdyn_io::results::{ResultsLayout, ResultsWriter};
 
 use crate::resources::Planned;
 
@@ -83,6 +89,7 @@ pub fn summary(loaded: &LoadedCase, sim: &Simulation, ended: &Ended, wall: f64) 
         end_time_s: report.end_time,
         error: ended.error.clone(),
         factorizations: statistics.factorizations,
+        fatigue: None,
         force_evaluations: statistics.force_evaluations,
         initial_catenary: InitialCatenary {
             bottom_tension_n: c.bottom_tension(),
@@ -138,4 +145,87 @@ fn irregular_sea(sim: &Simulation) -> Option<IrregularSea> {
         }
         _ => None,
     }
+}
+
+/// How a run into a results directory ended ([`run_into`]).
+#[derive(Clone, Debug)]
+pub struct RunEnd {
+    /// Its status, work and error.
+    pub ended: Ended,
+    /// Its summary.json.
+    pub summary: RunSummary,
+    /// Wall time of the run loop, s.
+    pub wall_time: f64,
+}
+
+/// Runs `sim` (case `loaded`) into `writer` (set up for `layout`), with `side` (a
+/// progress display, a collector) receiving every sample too, and the fatigue damage
+/// when the case asks for it; then finishes the results (timeseries.csv, fields.nc,
+/// fatigue.csv, summary.json). `stop` ends the run at its next output time. Errors:
+/// the results could not be finished (the run's own end is in the `Ok`).
+pub fn run_into(
+    loaded: &LoadedCase,
+    sim: &Simulation,
+    writer: ResultsWriter,
+    layout: &ResultsLayout,
+    side: &mut impl Recorder,
+    stop: &AtomicBool,
+) -> std::io::Result<RunEnd> {
+    let mut recorder = Tee(Tee(writer, fatigue_recorder(sim)), side);
+    let start = Instant::now();
+    let outcome = sim.run_until(&mut recorder, stop);
+    let wall_time = start.elapsed().as_secs_f64();
+    let Tee(Tee(mut writer, fatigue), _) = recorder;
+    let ended = Ended::of(&outcome);
+    let mut summary = summary(loaded, sim, &ended, wall_time);
+    if let Some(f) = fatigue {
+        add_fatigue(&mut writer, &mut summary, &f.finish(), layout);
+    }
+    writer.finish(&summary)?;
+    Ok(RunEnd {
+        ended,
+        summary,
+        wall_time,
+    })
+}
+
+/// The recorder of a run's fatigue damage, when the case has `[fatigue]`.
+pub fn fatigue_recorder(sim: &Simulation) -> Option<FatigueRecorder> {
+    let case = sim.case();
+    let f = case.fatigue.as_ref()?;
+    Some(FatigueRecorder::new(
+        f.settings(&case.riser),
+        sim.system().elements(),
+    ))
+}
+
+/// Hands a run's finished fatigue to its results: `fatigue.csv` through `writer` and
+/// the worst point into `summary`.
+fn add_fatigue(
+    writer: &mut ResultsWriter,
+    summary: &mut RunSummary,
+    result: &FatigueResult,
+    layout: &ResultsLayout,
+) {
+    let arc = layout.arc_length_element();
+    writer.set_fatigue(result, &arc);
+    let (element, fibre, damage) = result.worst();
+    let s = &result.settings;
+    summary.fatigue = Some(FatigueSummary {
+        cycles_counted: result.cycles,
+        curve: s.curve.name.clone(),
+        damage_max: damage,
+        dff: s.dff,
+        life_years_min: result
+            .life_years()
+            .get(element)
+            .copied()
+            .filter(|l| l.is_finite()),
+        scf: s.scf,
+        start_time_s: s.start_time,
+        window_s: result.window,
+        worst_arc_length_m: arc.get(element).copied().unwrap_or(0.0),
+        worst_element: element,
+        worst_fibre: FIBRES[fibre].to_string(),
+    });
 }

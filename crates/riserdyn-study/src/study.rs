@@ -18,7 +18,7 @@ use riserdyn_io::study::{Study, StudyCase};
 
 use crate::forcing::forcing_frequencies;
 use crate::modal::ModalAnalysis;
-use crate::run::{layout_of, planned, summary, Ended};
+use crate::run::{layout_of, planned, run_into};
 use riserdyn_io::results::summary::RunStatus;
 
 /// What a study reports while it runs, for a front end to show (a progress bar, a
@@ -126,22 +126,17 @@ fn run_case(
     let writer =
         create(&dir.join(&c.name), &layout).map_err(|e| format!("case {}: {e}", c.name))?;
     let collector = Collector::new(case.riser.element_count(), start_up, snapshots.to_vec());
-    let mut recorder = Tee(
-        Tee(writer, collector),
+    let mut side = Tee(
+        collector,
         Progress {
             progress,
             last: 0.0,
         },
     );
-    let start = Instant::now();
-    let outcome = sim.run_until(&mut recorder, stop);
-    let wall_time = start.elapsed().as_secs_f64();
-    let Tee(Tee(writer, collected), _) = recorder;
-    let ended = Ended::of(&outcome);
-    let summary = summary(&c.loaded, sim, &ended, wall_time);
-    writer
-        .finish(&summary)
+    let end = run_into(&c.loaded, sim, writer, &layout, &mut side, stop)
         .map_err(|e| format!("case {}: {e}", c.name))?;
+    let Tee(collected, _) = side;
+    let (ended, wall_time) = (end.ended, end.wall_time);
     Ok(CaseOutcome {
         name: c.name.clone(),
         description: c.description.clone(),

@@ -771,6 +771,36 @@ pub struct Case {
     pub contents: Contents,
     /// Run settings.
     pub simulation: Simulation,
+    /// Fatigue damage along the riser (`None`: not computed).
+    pub fatigue: Option<Fatigue>,
+}
+
+/// What fatigue damage is computed with ([`crate::post::fatigue`]; docs/model.md,
+/// "Fatigue").
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fatigue {
+    /// The S-N curve of the hot spots.
+    pub curve: crate::post::fatigue::SnCurve,
+    /// Stress concentration factor (> 0).
+    pub scf: f64,
+    /// Design fatigue factor (> 0): the life is the window's over DFF times its damage.
+    pub dff: f64,
+    /// Output samples before this time are not counted, s (≥ 0, below the duration).
+    pub start_time: f64,
+}
+
+impl Fatigue {
+    /// The settings of the damage computation for `riser`'s section.
+    pub fn settings(&self, riser: &Riser) -> crate::post::fatigue::FatigueSettings {
+        crate::post::fatigue::FatigueSettings {
+            curve: self.curve.clone(),
+            scf: self.scf,
+            dff: self.dff,
+            start_time: self.start_time,
+            outer_diameter: riser.outer_diameter,
+            inner_diameter: riser.inner_diameter,
+        }
+    }
 }
 
 /// A parameter outside its physical range.
@@ -1117,6 +1147,44 @@ impl Checker {
         }
     }
 
+    /// The fatigue settings: SCF and DFF > 0, a start time in [0, duration), and a
+    /// user curve's segments (finite log a, m > 0) and increasing knees, one fewer.
+    fn fatigue(&mut self, f: &Fatigue, duration: f64) {
+        self.positive("fatigue.scf", f.scf, "-");
+        self.positive("fatigue.dff", f.dff, "-");
+        self.finite(
+            "fatigue.start_time",
+            f.start_time,
+            |t| t >= 0.0 && t < duration,
+            &format!("a number ≥ 0 below simulation.duration = {duration} (s)"),
+        );
+        let curve = &f.curve;
+        for (i, seg) in curve.segments.iter().enumerate() {
+            let key = format!("fatigue.segments[{i}]");
+            if !(seg.log_a.is_finite() && seg.m.is_finite() && seg.m > 0.0) {
+                self.fail(
+                    &key,
+                    format!("[{}, {}]", seg.log_a, seg.m),
+                    "[log10 a, m] with m > 0 (stress range in MPa)",
+                );
+            }
+        }
+        let knees_ok = curve.knees.len() + 1 == curve.segments.len()
+            && curve.knees.iter().all(|k| k.is_finite() && *k > 0.0)
+            && curve.knees.windows(2).all(|w| w[0] < w[1]);
+        if !knees_ok {
+            self.fail(
+                "fatigue.knees",
+                format!("{:?}", curve.knees),
+                format!(
+                    "{} increasing cycle counts > 0, one fewer than fatigue.segments",
+                    curve.segments.len().saturating_sub(1)
+                ),
+            );
+        }
+        self.non_negative("fatigue.thickness_exponent", curve.thickness_exponent, "-");
+    }
+
     fn flow(&mut self, f: &Flow) {
         self.within("contents.velocity", f.velocity, "m/s");
         self.within("contents.inlet_overpressure", f.inlet_overpressure, "Pa");
@@ -1282,6 +1350,9 @@ impl Case {
         let mut c = Checker {
             problems: Vec::new(),
         };
+        if let Some(f) = &self.fatigue {
+            c.fatigue(f, self.simulation.duration);
+        }
         let r = &self.riser;
         c.within("riser.length", r.length, "m");
         c.mesh(r);

@@ -68,6 +68,23 @@ pub trait Recorder {
     fn record(&mut self, sample: &Sample<'_>) -> Result<(), RecordError>;
 }
 
+/// A recorder lent to another (beside it in a [`crate::post::collect::Tee`], say).
+impl<R: Recorder + ?Sized> Recorder for &mut R {
+    fn record(&mut self, sample: &Sample<'_>) -> Result<(), RecordError> {
+        (**self).record(sample)
+    }
+}
+
+/// An optional recorder: records when present.
+impl<R: Recorder> Recorder for Option<R> {
+    fn record(&mut self, sample: &Sample<'_>) -> Result<(), RecordError> {
+        match self {
+            Some(r) => r.record(sample),
+            None => Ok(()),
+        }
+    }
+}
+
 /// Keeps every sample in memory: for tests and small runs.
 #[derive(Clone, Debug, Default)]
 pub struct MemoryRecorder {

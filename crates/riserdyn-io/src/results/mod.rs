@@ -6,6 +6,8 @@
 //! - `timeseries.csv`: end tensions and pin reactions per output time ([`csv`]);
 //! - `fields.nc`: positions, tensions, moments and contents along the riser per output
 //!   time, NetCDF with `time` as record dimension ([`netcdf`]);
+//! - `fatigue.csv`: the damage along the riser, when the case asks for it
+//!   ([`fatigue`], given by the caller before [`finish`](ResultsWriter::finish));
 //! - `summary.json`: the caller's summary of the run ([`summary`]), written last.
 //!
 //! # Nothing lost, nothing mixed
@@ -27,6 +29,7 @@
 
 pub mod atomic;
 pub mod csv;
+pub mod fatigue;
 pub mod lock;
 pub mod netcdf;
 pub mod summary;
@@ -124,6 +127,8 @@ pub struct ResultsWriter {
     failure: Option<String>,
     /// Held until the writer is dropped, after `finish` has moved the files.
     lock: DirectoryLock,
+    /// The text of `fatigue.csv`, once given ([`ResultsWriter::set_fatigue`]).
+    fatigue: Option<String>,
 }
 
 impl ResultsWriter {
@@ -179,6 +184,7 @@ impl ResultsWriter {
             last_time: None,
             failure: None,
             lock,
+            fatigue: None,
         })
     }
 
@@ -190,6 +196,17 @@ impl ResultsWriter {
     /// Number of samples recorded so far.
     pub fn records(&self) -> usize {
         self.csv.rows()
+    }
+
+    /// Gives the run's fatigue damage, written as `fatigue.csv` by
+    /// [`finish`](Self::finish) (without it, `finish` removes an earlier run's), with the
+    /// element midpoints' arc lengths `arc_length_element` (m).
+    pub fn set_fatigue(
+        &mut self,
+        result: &riserdyn::post::fatigue::FatigueResult,
+        arc_length_element: &[f64],
+    ) {
+        self.fatigue = Some(fatigue::table(result, arc_length_element));
     }
 
     /// Moves the run's files into the directory: removes the earlier `summary.json`
@@ -220,6 +237,17 @@ impl ResultsWriter {
         self.csv.finish()?;
         if let Some(fields) = self.fields {
             fields.finish()?;
+        }
+        match &self.fatigue {
+            Some(text) => {
+                let name = fatigue::FILE_NAME;
+                let mut file =
+                    AtomicFile::create_as(&self.dir.join(name), &self.staging.join(name))?;
+                std::io::Write::write_all(&mut file, text.as_bytes())
+                    .map_err(|e| with_path(file.temp_path(), e))?;
+                file.commit()?;
+            }
+            None => remove(fatigue::FILE_NAME)?,
         }
         let name = summary::FILE_NAME;
         let file = AtomicFile::create_as(&self.dir.join(name), &self.staging.join(name))?;

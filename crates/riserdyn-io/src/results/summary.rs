@@ -49,6 +49,10 @@ pub struct RunSummary {
     pub error: Option<String>,
     /// Factorisations of the Newton matrix (implicit integrator).
     pub factorizations: u64,
+    /// The fatigue damage's worst point (when the case has `[fatigue]`; fatigue.csv has
+    /// every element's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fatigue: Option<FatigueSummary>,
     /// Force evaluations, those of the output samples included.
     pub force_evaluations: u64,
     /// The elastic catenary the run started from (or its statics from).
@@ -79,6 +83,34 @@ pub struct RunSummary {
     pub wall_time_s: f64,
     /// The simulation's warnings.
     pub warnings: Vec<WarningEntry>,
+}
+
+/// The fatigue of a run at its worst point.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FatigueSummary {
+    /// Cycles counted over every element and fibre (half cycles as ½).
+    pub cycles_counted: f64,
+    /// The S-N curve's name.
+    pub curve: String,
+    /// The largest damage over the window (-).
+    pub damage_max: f64,
+    /// Design fatigue factor.
+    pub dff: f64,
+    /// The life at the worst point, window / (DFF · damage_max), years (None without
+    /// damage).
+    pub life_years_min: Option<f64>,
+    /// Stress concentration factor.
+    pub scf: f64,
+    /// Samples from this time on were counted, s.
+    pub start_time_s: f64,
+    /// The counted window, s.
+    pub window_s: f64,
+    /// Arc length of the worst element's midpoint from the lower pin, m.
+    pub worst_arc_length_m: f64,
+    /// The worst element (0 at the lower pin).
+    pub worst_element: usize,
+    /// Its worst fibre: `plus` (the side of the positive bending moment) or `minus`.
+    pub worst_fibre: String,
 }
 
 /// The initial elastic catenary's end tensions and laid length.

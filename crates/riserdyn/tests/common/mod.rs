@@ -56,6 +56,7 @@ pub fn paper_case() -> Case {
             },
             start: Start::Catenary,
         },
+        fatigue: None,
     }
 }
 
