@@ -659,6 +659,17 @@ fn study_cases(study: &str, force: bool) -> PyResult<Vec<String>> {
     execute::case_names(study, force).map_err(study_error)
 }
 
+/// Rainflow cycles of `series` (ASTM E1049-85, the counting of the runs' fatigue,
+/// `riserdyn::post::rainflow`): a list of (range, mean, count) in the order counted,
+/// count 1.0 for a full cycle and 0.5 for a half.
+#[pyfunction]
+fn rainflow_cycles(series: Vec<f64>) -> Vec<(f64, f64, f64)> {
+    riserdyn::post::rainflow::cycles(&series)
+        .into_iter()
+        .map(|c| (c.range, c.mean, c.count))
+        .collect()
+}
+
 /// The native module `riserdyn._riserdyn`.
 #[pymodule]
 fn _riserdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -669,6 +680,7 @@ fn _riserdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(study, m)?)?;
     m.add_function(wrap_pyfunction!(merge_study, m)?)?;
     m.add_function(wrap_pyfunction!(study_cases, m)?)?;
+    m.add_function(wrap_pyfunction!(rainflow_cycles, m)?)?;
     m.add("CaseError", m.py().get_type::<CaseError>())?;
     m.add("SimulationError", m.py().get_type::<SimulationError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

@@ -24,11 +24,11 @@ from typing import Any, Callable, Dict, Optional
 import numpy as np
 
 from ._riserdyn import (Case, CaseError, SimulationError, __version__, merge_study, modes,
-                        statics, study, study_cases)
+                        rainflow_cycles, statics, study, study_cases)
 from ._riserdyn import run as _run
 
 __all__ = ["Case", "CaseError", "SimulationError", "Results", "run", "statics", "modes",
-           "study", "merge_study", "study_cases", "__version__"]
+           "study", "merge_study", "study_cases", "rainflow_cycles", "__version__"]
 
 
 class Results:
