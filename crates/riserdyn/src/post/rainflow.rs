@@ -165,4 +165,26 @@ mod tests {
             [(1.0, 1.0), (2.0, 0.5), (2.0, 0.5)]
         );
     }
+
+    #[test]
+    fn memory_stays_flat_over_a_long_random_signal() {
+        // A million samples of noise (sums of four uniforms): the counter holds only the
+        // open reversals of the residue, a few dozen, however long the series.
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut uniform = || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut counter = Rainflow::new();
+        let (mut most, mut counted) = (0, 0.0);
+        for _ in 0..1_000_000 {
+            let x = uniform() + uniform() + uniform() + uniform();
+            counter.push(x, |c| counted += c.count);
+            most = most.max(counter.open_reversals());
+        }
+        assert!(most < 64, "{most} open reversals");
+        assert!(counted > 300_000.0, "{counted}");
+    }
 }
