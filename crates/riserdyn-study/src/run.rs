@@ -8,6 +8,7 @@ use std::time::Instant;
 use riserdyn::environment::Wave;
 use riserdyn::output::Recorder;
 use riserdyn::post::collect::Tee;
+use riserdyn::post::extremes::ExtremesRecorder;
 use riserdyn::post::fatigue::{FatigueRecorder, FatigueResult, FIBRES};
 use riserdyn::{RunFailure, RunReport, Simulation, SimulationError};
 use riserdyn_io::case::LoadedCase;
@@ -171,13 +172,19 @@ pub fn run_into(
     side: &mut impl Recorder,
     stop: &AtomicBool,
 ) -> std::io::Result<RunEnd> {
-    let mut recorder = Tee(Tee(writer, fatigue_recorder(sim)), side);
+    let extremes = ExtremesRecorder::new(sim.system().elements());
+    let mut recorder = Tee(Tee(Tee(writer, extremes), fatigue_recorder(sim)), side);
     let start = Instant::now();
     let outcome = sim.run_until(&mut recorder, stop);
     let wall_time = start.elapsed().as_secs_f64();
-    let Tee(Tee(mut writer, fatigue), _) = recorder;
+    let Tee(Tee(Tee(mut writer, extremes), fatigue), _) = recorder;
     let ended = Ended::of(&outcome);
     let mut summary = summary(loaded, sim, &ended, wall_time);
+    let arc = layout.arc_length_element();
+    writer.set_table(
+        riserdyn_io::results::extremes::FILE_NAME,
+        riserdyn_io::results::extremes::table(&extremes, &arc),
+    );
     if let Some(f) = fatigue {
         add_fatigue(&mut writer, &mut summary, &f.finish(), layout);
     }
@@ -208,7 +215,10 @@ fn add_fatigue(
     layout: &ResultsLayout,
 ) {
     let arc = layout.arc_length_element();
-    writer.set_fatigue(result, &arc);
+    writer.set_table(
+        riserdyn_io::results::fatigue::FILE_NAME,
+        riserdyn_io::results::fatigue::table(result, &arc),
+    );
     let (element, fibre, damage) = result.worst();
     let s = &result.settings;
     summary.fatigue = Some(FatigueSummary {

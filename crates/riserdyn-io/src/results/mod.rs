@@ -6,8 +6,10 @@
 //! - `timeseries.csv`: end tensions and pin reactions per output time ([`csv`]);
 //! - `fields.nc`: positions, tensions, moments and contents along the riser per output
 //!   time, NetCDF with `time` as record dimension ([`netcdf`]);
-//! - `fatigue.csv`: the damage along the riser, when the case asks for it
-//!   ([`fatigue`], given by the caller before [`finish`](ResultsWriter::finish));
+//! - `extremes.csv`: the tensions' and moments' extremes along the riser, with their
+//!   times ([`extremes`]), and `fatigue.csv`: the damage along the riser when the case
+//!   asks for it ([`fatigue`]): tables given by the caller before
+//!   [`finish`](ResultsWriter::finish) ([`ResultsWriter::set_table`]);
 //! - `summary.json`: the caller's summary of the run ([`summary`]), written last.
 //!
 //! # Nothing lost, nothing mixed
@@ -29,6 +31,7 @@
 
 pub mod atomic;
 pub mod csv;
+pub mod extremes;
 pub mod fatigue;
 pub mod lock;
 pub mod netcdf;
@@ -43,6 +46,9 @@ use self::atomic::{with_path, AtomicFile};
 use self::csv::TimeSeriesCsv;
 use self::lock::DirectoryLock;
 use self::netcdf::FieldsNetcdf;
+
+/// The tables a run may add to its results ([`ResultsWriter::set_table`]).
+pub const TABLES: [&str; 2] = [extremes::FILE_NAME, fatigue::FILE_NAME];
 
 /// Name of the staging directory inside a results directory.
 pub const STAGING_DIR: &str = ".partial";
@@ -127,8 +133,8 @@ pub struct ResultsWriter {
     failure: Option<String>,
     /// Held until the writer is dropped, after `finish` has moved the files.
     lock: DirectoryLock,
-    /// The text of `fatigue.csv`, once given ([`ResultsWriter::set_fatigue`]).
-    fatigue: Option<String>,
+    /// The tables given for `finish` ([`ResultsWriter::set_table`]): name, text.
+    tables: Vec<(&'static str, String)>,
 }
 
 impl ResultsWriter {
@@ -184,7 +190,7 @@ impl ResultsWriter {
             last_time: None,
             failure: None,
             lock,
-            fatigue: None,
+            tables: Vec::new(),
         })
     }
 
@@ -198,15 +204,12 @@ impl ResultsWriter {
         self.csv.rows()
     }
 
-    /// Gives the run's fatigue damage, written as `fatigue.csv` by
-    /// [`finish`](Self::finish) (without it, `finish` removes an earlier run's), with the
-    /// element midpoints' arc lengths `arc_length_element` (m).
-    pub fn set_fatigue(
-        &mut self,
-        result: &riserdyn::post::fatigue::FatigueResult,
-        arc_length_element: &[f64],
-    ) {
-        self.fatigue = Some(fatigue::table(result, arc_length_element));
+    /// Gives a table computed over the run (one of [`TABLES`]), written by
+    /// [`finish`](Self::finish); a table not given is removed there (an earlier run's).
+    pub fn set_table(&mut self, name: &'static str, text: String) {
+        debug_assert!(TABLES.contains(&name), "{name} is not a results table");
+        self.tables.retain(|(n, _)| *n != name);
+        self.tables.push((name, text));
     }
 
     /// Moves the run's files into the directory: removes the earlier `summary.json`
@@ -238,16 +241,17 @@ impl ResultsWriter {
         if let Some(fields) = self.fields {
             fields.finish()?;
         }
-        match &self.fatigue {
-            Some(text) => {
-                let name = fatigue::FILE_NAME;
-                let mut file =
-                    AtomicFile::create_as(&self.dir.join(name), &self.staging.join(name))?;
-                std::io::Write::write_all(&mut file, text.as_bytes())
-                    .map_err(|e| with_path(file.temp_path(), e))?;
-                file.commit()?;
+        for name in TABLES {
+            match self.tables.iter().find(|(n, _)| *n == name) {
+                Some((_, text)) => {
+                    let mut file =
+                        AtomicFile::create_as(&self.dir.join(name), &self.staging.join(name))?;
+                    std::io::Write::write_all(&mut file, text.as_bytes())
+                        .map_err(|e| with_path(file.temp_path(), e))?;
+                    file.commit()?;
+                }
+                None => remove(name)?,
             }
-            None => remove(fatigue::FILE_NAME)?,
         }
         let name = summary::FILE_NAME;
         let file = AtomicFile::create_as(&self.dir.join(name), &self.staging.join(name))?;

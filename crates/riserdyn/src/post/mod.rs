@@ -3,6 +3,7 @@
 //! front end can use them).
 
 pub mod collect;
+pub mod extremes;
 pub mod fatigue;
 pub mod rainflow;
 pub mod spectrum;
