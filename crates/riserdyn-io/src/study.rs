@@ -38,6 +38,13 @@
 //! parameter varying fastest. A study of more than [`MAX_CASES`] cases is refused unless
 //! the caller allows it (`riserdyn study --force`).
 //!
+//! For fatigue over a scatter of sea states, each case may carry the share of the time
+//! its conditions occur: `occurrence = 0.12` (a probability) or `hours_per_year = 1052`
+//! in a `[[case]]`, and `occurrences = [...]` or `hours_per_year = [...]` in a
+//! `[[sweep]]`, one per case in its order. When any case has one, every case needs one
+//! and they must sum to 1 (8766 h) within [`OCCURRENCE_TOLERANCE`]; the report then
+//! combines the cases' damage into an annual damage and life along the riser.
+//!
 //! Every case is loaded and validated before anything runs; an error names the study
 //! file and the case (a sweep's errors also the line). Built-in studies (`paper`,
 //! `paper-corrected`, `paper-converged`, `resonance`) are the files in `cases/studies/`,
@@ -102,6 +109,10 @@ struct RawSweep {
     #[serde(default)]
     combine: Combine,
     parameters: Vec<Spanned<RawParameter>>,
+    #[serde(default)]
+    occurrences: Option<Vec<f64>>,
+    #[serde(default)]
+    hours_per_year: Option<Vec<f64>>,
 }
 
 /// How a sweep combines its parameters' values.
@@ -157,6 +168,10 @@ struct RawCase {
     description: String,
     #[serde(default)]
     set: Vec<String>,
+    #[serde(default)]
+    occurrence: Option<f64>,
+    #[serde(default)]
+    hours_per_year: Option<f64>,
 }
 
 fn default_base() -> String {
@@ -337,6 +352,94 @@ fn expand_sweep(sweep: &RawSweep, text: &str) -> Result<Vec<(String, Vec<String>
         .collect())
 }
 
+/// A case before it is loaded: name, description, its own overrides, its sweep, its
+/// occurrence.
+type Entry = (String, String, Vec<String>, Option<String>, Option<f64>);
+
+/// Hours in a year of 365.25 days: what `hours_per_year` are shares of.
+pub const HOURS_PER_YEAR: f64 = 8766.0;
+
+/// How far the occurrences may sum from 1 (or the hours from [`HOURS_PER_YEAR`]),
+/// relative: a scatter diagram's rounding.
+pub const OCCURRENCE_TOLERANCE: f64 = 1e-3;
+
+/// The occurrence of `what` from its `occurrence` (a probability in [0, 1]) or its
+/// `hours_per_year` (in [0, 8766]), not both.
+fn occurrence_of(
+    what: &str,
+    occurrence: Option<f64>,
+    hours: Option<f64>,
+) -> Result<Option<f64>, String> {
+    match (occurrence, hours) {
+        (Some(_), Some(_)) => Err(format!(
+            "{what}: occurrence and hours_per_year both given; expected one of them"
+        )),
+        (Some(p), None) if !(0.0..=1.0).contains(&p) => Err(format!(
+            "{what}: occurrence = {p}: expected a probability in [0, 1]"
+        )),
+        (None, Some(h)) if !(0.0..=HOURS_PER_YEAR).contains(&h) => Err(format!(
+            "{what}: hours_per_year = {h}: expected hours in [0, {HOURS_PER_YEAR}]"
+        )),
+        (p, h) => Ok(p.or(h.map(|h| h / HOURS_PER_YEAR))),
+    }
+}
+
+/// The occurrence of each of a sweep's `count` cases: its `occurrences` or
+/// `hours_per_year`, one per case in the sweep's order, or none.
+fn sweep_occurrences(sw: &RawSweep, count: usize) -> Result<Vec<Option<f64>>, String> {
+    let (values, key) = match (&sw.occurrences, &sw.hours_per_year) {
+        (Some(_), Some(_)) => {
+            return Err("occurrences and hours_per_year both given; expected one of them".into())
+        }
+        (Some(v), None) => (v, "occurrences"),
+        (None, Some(v)) => (v, "hours_per_year"),
+        (None, None) => return Ok(vec![None; count]),
+    };
+    if values.len() != count {
+        return Err(format!(
+            "{key} has {} values: expected one per case of the sweep, {count}",
+            values.len()
+        ));
+    }
+    values
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| {
+            let what = format!("{key}[{i}]");
+            if key == "occurrences" {
+                occurrence_of(&what, Some(v), None)
+            } else {
+                occurrence_of(&what, None, Some(v))
+            }
+        })
+        .collect()
+}
+
+/// Occurrences, when any case has one: every case has one, and they sum to 1 within
+/// [`OCCURRENCE_TOLERANCE`].
+fn check_occurrences(entries: &[Entry]) -> Result<(), String> {
+    let given: Vec<&Entry> = entries.iter().filter(|e| e.4.is_some()).collect();
+    if given.is_empty() {
+        return Ok(());
+    }
+    if let Some(e) = entries.iter().find(|e| e.4.is_none()) {
+        return Err(format!(
+            "case {:?} has no occurrence while others have: expected one for every case \
+             (occurrence or hours_per_year)",
+            e.0
+        ));
+    }
+    let sum: f64 = given.iter().filter_map(|e| e.4).sum();
+    if (sum - 1.0).abs() > OCCURRENCE_TOLERANCE {
+        return Err(format!(
+            "the occurrences sum to {sum} (hours: {}): expected 1 ({HOURS_PER_YEAR} h) within \
+             {OCCURRENCE_TOLERANCE}",
+            sum * HOURS_PER_YEAR
+        ));
+    }
+    Ok(())
+}
+
 /// One case of a study, loaded and validated.
 #[derive(Debug)]
 pub struct StudyCase {
@@ -350,6 +453,10 @@ pub struct StudyCase {
     pub sweep: Option<String>,
     /// The case.
     pub loaded: LoadedCase,
+    /// The share of the time its conditions occur (a probability, 0 to 1), when the
+    /// study gives one (`occurrence`, or `hours_per_year` over 8766 h): what weighs its
+    /// fatigue damage into the annual damage.
+    pub occurrence: Option<f64>,
 }
 
 /// A study, every case loaded.
@@ -465,12 +572,18 @@ pub fn load_study_str(
             "no [[case]] and no [[sweep]]: a study needs at least one case".into(),
         ));
     }
-    // (name, description, the case's own overrides, its sweep), explicit cases first.
-    let mut entries: Vec<(String, String, Vec<String>, Option<String>)> = raw
-        .cases
-        .into_iter()
-        .map(|c| (c.name, c.description, c.set, None))
-        .collect();
+    // (name, description, the case's own overrides, its sweep, its occurrence),
+    // explicit cases first.
+    let mut entries: Vec<Entry> = Vec::new();
+    for c in raw.cases {
+        let occurrence = occurrence_of(
+            &format!("case {:?}", c.name),
+            c.occurrence,
+            c.hours_per_year,
+        )
+        .map_err(format)?;
+        entries.push((c.name, c.description, c.set, None, occurrence));
+    }
     for sweep in &raw.sweeps {
         let sw = sweep.get_ref();
         let at_sweep = |m: String| {
@@ -481,14 +594,18 @@ pub fn load_study_str(
             ))
         };
         let expanded = expand_sweep(sw, text).map_err(at_sweep)?;
-        entries.extend(expanded.into_iter().map(|(name, overrides)| {
-            (
-                name,
-                sw.description.clone(),
-                overrides,
-                Some(sw.name.clone()),
-            )
-        }));
+        let occurrences = sweep_occurrences(sw, expanded.len()).map_err(at_sweep)?;
+        entries.extend(expanded.into_iter().zip(occurrences).map(
+            |((name, overrides), occurrence)| {
+                (
+                    name,
+                    sw.description.clone(),
+                    overrides,
+                    Some(sw.name.clone()),
+                    occurrence,
+                )
+            },
+        ));
         if limit == CaseLimit::Capped && entries.len() > MAX_CASES {
             return Err(format(format!(
                 "{} cases or more: expected at most {MAX_CASES} (riserdyn study --force runs more)",
@@ -496,6 +613,7 @@ pub fn load_study_str(
             )));
         }
     }
+    check_occurrences(&entries).map_err(format)?;
     if !(raw.start_up.is_finite() && raw.start_up >= 0.0) {
         return Err(format(format!(
             "start_up = {}: expected a finite time >= 0 (s)",
@@ -523,7 +641,7 @@ pub fn load_study_str(
     };
     let mut names = std::collections::HashSet::new();
     let mut cases = Vec::with_capacity(entries.len());
-    for (name, description, own, sweep) in entries {
+    for (name, description, own, sweep, occurrence) in entries {
         if !valid_case_name(&name) {
             return Err(format(format!(
                 "case name {name:?}: expected letters, digits, '-', '_' or '.' (it names a directory), not \"study\""
@@ -548,6 +666,7 @@ pub fn load_study_str(
             overrides,
             sweep,
             loaded,
+            occurrence,
         });
     }
     Ok(Study {
@@ -564,6 +683,63 @@ pub fn load_study_str(
 
 #[cfg(test)]
 mod tests {
+
+    const OCCURRENCE_STUDY: &str = r#"
+name = "scatter"
+set = ["simulation.duration=10"]
+[[case]]
+name = "calm"
+occurrence = 0.5
+[[sweep]]
+name = "sea"
+parameters = [{ key = "waves.height", values = [2.0, 4.0] }]
+hours_per_year = [2191.5, 2191.5]
+"#;
+
+    #[test]
+    fn occurrences_and_hours_are_shares_of_the_year() {
+        let s = load_study_str(OCCURRENCE_STUDY, "s.toml", None, CaseLimit::Capped).unwrap();
+        let o: Vec<Option<f64>> = s.cases.iter().map(|c| c.occurrence).collect();
+        assert_eq!(o, [Some(0.5), Some(0.25), Some(0.25)]);
+        let load = |t: &str| {
+            load_study_str(t, "s.toml", None, CaseLimit::Capped)
+                .unwrap_err()
+                .to_string()
+        };
+        for (from, to, part) in [
+            (
+                "occurrence = 0.5",
+                "occurrence = -0.5",
+                "occurrence = -0.5: expected a probability in [0, 1]",
+            ),
+            (
+                "occurrence = 0.5",
+                "occurrence = 0.4",
+                "the occurrences sum to 0.9",
+            ),
+            ("occurrence = 0.5\n", "", "case \"calm\" has no occurrence"),
+            (
+                "hours_per_year = [2191.5, 2191.5]",
+                "hours_per_year = [2191.5]",
+                "hours_per_year has 1 values: expected one per case of the sweep, 2",
+            ),
+            (
+                "hours_per_year = [2191.5, 2191.5]",
+                "hours_per_year = [9000, 0]",
+                "hours_per_year[0]: hours_per_year = 9000",
+            ),
+            (
+                "occurrence = 0.5",
+                "occurrence = 0.5\nhours_per_year = 4383",
+                "both given",
+            ),
+        ] {
+            let text = OCCURRENCE_STUDY.replacen(from, to, 1);
+            let e = load(&text);
+            assert!(e.contains(part), "{e}");
+        }
+    }
+
     use super::*;
     use riserdyn::model::{Contents, SlugModel};
 

@@ -193,7 +193,7 @@ const LOG_DECADES: i32 = 4;
 
 /// A tick label with no more decimals than needed.
 fn tick(v: f64) -> String {
-    if v != 0.0 && v.abs() < 0.01 {
+    if v != 0.0 && (v.abs() < 0.01 || v.abs() >= 1e6) {
         return format!("{v:.0e}");
     }
     let s = format!("{v:.3}");
@@ -468,5 +468,6 @@ mod tests {
         assert_eq!(tick(1300.0), "1300");
         assert_eq!(tick(0.25), "0.25");
         assert_eq!(tick(0.0001), "1e-4");
+        assert_eq!(tick(2e12), "2e12");
     }
 }

@@ -1283,6 +1283,8 @@ pub fn write(dir: &Path, study: &Study, outcome: &StudyOutcome) -> io::Result<()
     let mut figs = crate::study_figures::study_figures(outcome, &numbers);
     let (resonance_blocks, resonance_figures) = crate::resonance::section(outcome, &numbers);
     figs.extend(resonance_figures);
+    let (fatigue_blocks, fatigue_figures) = crate::fatigue_report::section(outcome);
+    figs.extend(fatigue_figures);
     figs.par_iter()
         .map(|fig| figure::render(fig, &fig_dir))
         .collect::<io::Result<Vec<()>>>()?;
@@ -1379,6 +1381,7 @@ pub fn write(dir: &Path, study: &Study, outcome: &StudyOutcome) -> io::Result<()
     }
     blocks.extend(convergence_section(outcome, &numbers));
     blocks.extend(resonance_blocks);
+    blocks.extend(fatigue_blocks);
     blocks.extend(modes_section(outcome));
     blocks.push(Block::Heading(2, "Figures".into()));
     for fig in &figs {

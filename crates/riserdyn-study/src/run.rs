@@ -157,6 +157,8 @@ pub struct RunEnd {
     pub summary: RunSummary,
     /// Wall time of the run loop, s.
     pub wall_time: f64,
+    /// Its fatigue damage, when the case asks for it.
+    pub fatigue: Option<FatigueResult>,
 }
 
 /// Runs `sim` (case `loaded`) into `writer` (set up for `layout`), with `side` (a
@@ -185,14 +187,16 @@ pub fn run_into(
         riserdyn_io::results::extremes::FILE_NAME,
         riserdyn_io::results::extremes::table(&extremes, &arc),
     );
-    if let Some(f) = fatigue {
-        add_fatigue(&mut writer, &mut summary, &f.finish(), layout);
+    let fatigue = fatigue.map(FatigueRecorder::finish);
+    if let Some(f) = &fatigue {
+        add_fatigue(&mut writer, &mut summary, f, layout);
     }
     writer.finish(&summary)?;
     Ok(RunEnd {
         ended,
         summary,
         wall_time,
+        fatigue,
     })
 }
 

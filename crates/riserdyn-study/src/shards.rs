@@ -13,6 +13,7 @@
 use std::path::{Path, PathBuf};
 
 use riserdyn::post::collect::Collector;
+use riserdyn::post::fatigue::FatigueResult;
 use riserdyn::{RunReport, Simulation};
 use riserdyn_io::study::{load_study, CaseLimit, Study};
 use serde::{Deserialize, Serialize};
@@ -77,6 +78,10 @@ struct StoredOutcome {
     wall_time: f64,
     arc_length_node: Vec<f64>,
     laid_length: f64,
+    /// The fatigue damage per element and fibre, its window and cycles (None without
+    /// `[fatigue]`); the settings come from the case again.
+    #[serde(default)]
+    fatigue: Option<(Vec<[f64; 2]>, f64, f64)>,
 }
 
 /// File of a case's stored outcome, in its results directory.
@@ -116,6 +121,10 @@ pub fn write(out: &Path, study: &str, shard: Shard, outcome: &StudyOutcome) -> s
             wall_time: c.wall_time,
             arc_length_node: c.arc_length_node.clone(),
             laid_length: c.laid_length,
+            fatigue: c
+                .fatigue
+                .as_ref()
+                .map(|f| (f.damage.clone(), f.window, f.cycles)),
         };
         write_json(&out.join(&c.name).join(OUTCOME_FILE), &stored)?;
     }
@@ -222,6 +231,16 @@ pub fn merge(dirs: &[PathBuf]) -> Result<(Study, StudyOutcome), String> {
             } else {
                 Err("not asked for (modes = 0 in the study file)".into())
             },
+            fatigue: match (stored.fatigue, &case.fatigue) {
+                (Some((damage, window, cycles)), Some(f)) => Some(FatigueResult {
+                    settings: f.settings(&case.riser),
+                    damage,
+                    window,
+                    cycles,
+                }),
+                _ => None,
+            },
+            occurrence: c.occurrence,
         });
     }
     let outcome = StudyOutcome {

@@ -12,6 +12,7 @@ use rayon::prelude::*;
 use riserdyn::model::Case;
 use riserdyn::output::{RecordError, Recorder, Sample};
 use riserdyn::post::collect::{Collector, Tee};
+use riserdyn::post::fatigue::FatigueResult;
 use riserdyn::{RunReport, Simulation};
 use riserdyn_io::results::ResultsWriter;
 use riserdyn_io::study::{Study, StudyCase};
@@ -72,6 +73,10 @@ pub struct CaseOutcome {
     /// Static equilibrium, the lowest natural modes, and (slug model 1) the modes the
     /// slug load drives; or why there are none.
     pub modal: Result<ModalAnalysis, String>,
+    /// Its fatigue damage, when the case has `[fatigue]`.
+    pub fatigue: Option<FatigueResult>,
+    /// The share of the time its conditions occur, when the study gives it.
+    pub occurrence: Option<f64>,
 }
 
 /// A whole study's results.
@@ -136,7 +141,7 @@ fn run_case(
     let end = run_into(&c.loaded, sim, writer, &layout, &mut side, stop)
         .map_err(|e| format!("case {}: {e}", c.name))?;
     let Tee(collected, _) = side;
-    let (ended, wall_time) = (end.ended, end.wall_time);
+    let (ended, wall_time, fatigue) = (end.ended, end.wall_time, end.fatigue);
     Ok(CaseOutcome {
         name: c.name.clone(),
         description: c.description.clone(),
@@ -156,6 +161,8 @@ fn run_case(
         } else {
             Err("not asked for (modes = 0 in the study file)".into())
         },
+        fatigue,
+        occurrence: c.occurrence,
     })
 }
 

@@ -120,6 +120,8 @@ pub fn synthetic() -> (Study, StudyOutcome) {
                 arc_length_node: arc,
                 laid_length: if c.name == "TB1" { 300.0 } else { 0.0 },
                 modal: Err("not computed".into()),
+                fatigue: None,
+                occurrence: c.occurrence,
             }
         })
         .collect();
