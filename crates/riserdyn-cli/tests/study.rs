@@ -190,3 +190,24 @@ fn three_shards_merged_give_the_report_of_one_run() {
         );
     }
 }
+
+#[test]
+fn occurrences_that_do_not_sum_to_one_are_refused_with_the_sweeps_line() {
+    let text = "name = \"scatter\"\n\
+                [[sweep]]\n\
+                name = \"sea\"\n\
+                parameters = [{ key = \"waves.height\", values = [2.0, 4.0] }]\n\
+                occurrences = [0.5, 0.3]\n";
+    let (dir, o) = study_of(text);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(e.contains("the occurrences sum to 0.8"), "{e}");
+    let (_, o) = study_of(&text.replace("[0.5, 0.3]", "[1.5, -0.5]"));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(
+        e.contains("line 2") && e.contains("occurrences[0]") && e.contains("1.5"),
+        "{e}"
+    );
+    assert!(!dir.path().join("o").exists());
+}
