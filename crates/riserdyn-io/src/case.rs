@@ -719,6 +719,15 @@ const KEYS: &[(&str, &str)] = &[
          (curve = \"user\")",
     ),
     (
+        "fatigue.steel_area",
+        "a number > 0, the steel area of the section (m^2); default from the diameters",
+    ),
+    (
+        "fatigue.section_modulus",
+        "a number > 0, the elastic section modulus 2 I / D_o (m^3); default from the \
+         diameters",
+    ),
+    (
         "fatigue.thickness_exponent",
         "a number ≥ 0, the exponent k of the thickness effect (-) (curve = \"user\")",
     ),
@@ -1097,6 +1106,10 @@ struct RawFatigue {
     knees: Option<Vec<f64>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     thickness_exponent: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    steel_area: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    section_modulus: Option<f64>,
 }
 
 impl RawFatigue {
@@ -1117,6 +1130,8 @@ impl RawFatigue {
             }),
             knees: user.then(|| f.curve.knees.clone()),
             thickness_exponent: user.then_some(f.curve.thickness_exponent),
+            steel_area: f.steel_area,
+            section_modulus: f.section_modulus,
         }
     }
 }
@@ -2317,6 +2332,8 @@ impl Conversion {
             scf: f.scf.unwrap_or(defaults::FATIGUE_SCF),
             dff: f.dff.unwrap_or(defaults::FATIGUE_DFF),
             start_time: f.start_time.unwrap_or(0.0),
+            steel_area: f.steel_area,
+            section_modulus: f.section_modulus,
         }
     }
 
@@ -3245,7 +3262,11 @@ output_interval = 0.1
             ],
         ];
         let fatigue_variants: [&[&str]; 2] = [
-            &["fatigue.curve=\"D-air\""],
+            &[
+                "fatigue.curve=\"D-air\"",
+                "fatigue.steel_area=0.05",
+                "fatigue.section_modulus=0.004",
+            ],
             &[
                 "fatigue.curve=\"user\"",
                 "fatigue.segments=[[12, 3], [16, 5]]",

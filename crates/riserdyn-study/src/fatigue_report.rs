@@ -211,6 +211,8 @@ mod tests {
             start_time: 0.0,
             outer_diameter: 0.4,
             inner_diameter: 0.3,
+            steel_area: None,
+            section_modulus: None,
         };
         let result = |d: f64, window: f64| FatigueResult {
             settings: settings.clone(),

@@ -787,6 +787,10 @@ pub struct Fatigue {
     pub dff: f64,
     /// Output samples before this time are not counted, s (≥ 0, below the duration).
     pub start_time: f64,
+    /// Steel area of the section, m² (None: from the riser's diameters).
+    pub steel_area: Option<f64>,
+    /// Elastic section modulus, m³ (None: from the riser's diameters).
+    pub section_modulus: Option<f64>,
 }
 
 impl Fatigue {
@@ -799,6 +803,8 @@ impl Fatigue {
             start_time: self.start_time,
             outer_diameter: riser.outer_diameter,
             inner_diameter: riser.inner_diameter,
+            steel_area: self.steel_area,
+            section_modulus: self.section_modulus,
         }
     }
 }
@@ -1152,6 +1158,12 @@ impl Checker {
     fn fatigue(&mut self, f: &Fatigue, duration: f64) {
         self.positive("fatigue.scf", f.scf, "-");
         self.positive("fatigue.dff", f.dff, "-");
+        if let Some(a) = f.steel_area {
+            self.positive("fatigue.steel_area", a, "m^2");
+        }
+        if let Some(z) = f.section_modulus {
+            self.positive("fatigue.section_modulus", z, "m^3");
+        }
         self.finite(
             "fatigue.start_time",
             f.start_time,

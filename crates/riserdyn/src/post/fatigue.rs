@@ -146,19 +146,29 @@ pub struct FatigueSettings {
     pub outer_diameter: f64,
     /// Inner diameter, m.
     pub inner_diameter: f64,
+    /// Steel area, m² (None: from the diameters).
+    pub steel_area: Option<f64>,
+    /// Elastic section modulus, m³ (None: from the diameters).
+    pub section_modulus: Option<f64>,
 }
 
 impl FatigueSettings {
-    /// Steel area π (D_o² − D_i²)/4, m².
+    /// Steel area, m²: the one given, or π (D_o² − D_i²)/4.
     pub fn area(&self) -> f64 {
-        std::f64::consts::FRAC_PI_4 * (self.outer_diameter.powi(2) - self.inner_diameter.powi(2))
+        self.steel_area.unwrap_or_else(|| {
+            std::f64::consts::FRAC_PI_4
+                * (self.outer_diameter.powi(2) - self.inner_diameter.powi(2))
+        })
     }
 
-    /// Elastic section modulus 2 I / D_o of the pipe, m³.
+    /// Elastic section modulus, m³: the one given, or 2 I / D_o with
+    /// I = π (D_o⁴ − D_i⁴)/64.
     pub fn section_modulus(&self) -> f64 {
-        let i = std::f64::consts::PI / 64.0
-            * (self.outer_diameter.powi(4) - self.inner_diameter.powi(4));
-        2.0 * i / self.outer_diameter
+        self.section_modulus.unwrap_or_else(|| {
+            let i = std::f64::consts::PI / 64.0
+                * (self.outer_diameter.powi(4) - self.inner_diameter.powi(4));
+            2.0 * i / self.outer_diameter
+        })
     }
 
     /// The thickness correction (t / t_ref)^k of the stress range, at least 1.
@@ -369,6 +379,8 @@ mod tests {
             start_time: 0.0,
             outer_diameter: 0.4,
             inner_diameter: 0.36,
+            steel_area: None,
+            section_modulus: None,
         };
         for (curve, amplitude_mpa) in [("D-air", 60.0), ("D-air", 10.0), ("C1-seawater-cp", 45.0)] {
             let s = settings(curve);
@@ -428,6 +440,8 @@ mod tests {
             start_time: 0.0,
             outer_diameter: 0.396,
             inner_diameter: 0.305,
+            steel_area: None,
+            section_modulus: None,
         };
         let (do_, di) = (0.396_f64, 0.305_f64);
         let area = std::f64::consts::PI / 4.0 * (do_ * do_ - di * di);
@@ -437,5 +451,14 @@ mod tests {
         assert!((m - 1.2 * (1e6 / area - 2e4 * do_ / 2.0 / i)).abs() < 1e-6);
         // t = 45.5 mm: (45.5 / 25)^0.2.
         assert!((s.thickness_factor() - (0.0455f64 / 0.025).powf(0.2)).abs() < 1e-12);
+        // An explicit section takes over from the diameters.
+        let given = FatigueSettings {
+            steel_area: Some(0.05),
+            section_modulus: Some(0.004),
+            ..s.clone()
+        };
+        let (p, m) = given.stresses(1e6, 2e4);
+        assert!((p - 1.2 * (1e6 / 0.05 + 2e4 / 0.004)).abs() < 1e-6);
+        assert!((m - 1.2 * (1e6 / 0.05 - 2e4 / 0.004)).abs() < 1e-6);
     }
 }
