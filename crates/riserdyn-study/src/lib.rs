@@ -14,8 +14,8 @@
 //! - [`study`]: the study runner and its outcome;
 //! - [`analysis`]: the numbers of one case;
 //! - [`document`]: the report's document model (Markdown, HTML);
-//! - [`study_figures`], [`resonance`], [`fatigue_report`]: the study's figures, and its
-//!   resonance and fatigue sections;
+//! - [`study_figures`], [`resonance`], [`extremes_report`], [`fatigue_report`]: the
+//!   study's figures, and its resonance, extremes and fatigue sections;
 //! - [`report`]: the study report and the paper's findings;
 //! - [`shards`]: a study in disjoint slices, and their merge;
 //! - [`execute`]: a study run end to end (loaded, checked, run, reported or kept as a
@@ -24,6 +24,7 @@
 pub mod analysis;
 pub mod document;
 pub mod execute;
+pub mod extremes_report;
 pub mod fatigue_report;
 pub mod figure;
 pub mod forcing;

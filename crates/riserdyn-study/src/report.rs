@@ -1381,6 +1381,7 @@ pub fn write(dir: &Path, study: &Study, outcome: &StudyOutcome) -> io::Result<()
     }
     blocks.extend(convergence_section(outcome, &numbers));
     blocks.extend(resonance_blocks);
+    blocks.extend(crate::extremes_report::section(outcome));
     blocks.extend(fatigue_blocks);
     blocks.extend(modes_section(outcome));
     blocks.push(Block::Heading(2, "Figures".into()));

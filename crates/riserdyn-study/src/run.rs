@@ -159,6 +159,8 @@ pub struct RunEnd {
     pub wall_time: f64,
     /// Its fatigue damage, when the case asks for it.
     pub fatigue: Option<FatigueResult>,
+    /// The extremes along the riser.
+    pub extremes: ExtremesRecorder,
 }
 
 /// Runs `sim` (case `loaded`) into `writer` (set up for `layout`), with `side` (a
@@ -197,6 +199,7 @@ pub fn run_into(
         summary,
         wall_time,
         fatigue,
+        extremes,
     })
 }
 

@@ -13,6 +13,7 @@
 use std::path::{Path, PathBuf};
 
 use riserdyn::post::collect::Collector;
+use riserdyn::post::extremes::ExtremesRecorder;
 use riserdyn::post::fatigue::FatigueResult;
 use riserdyn::{RunReport, Simulation};
 use riserdyn_io::study::{load_study, CaseLimit, Study};
@@ -82,6 +83,8 @@ struct StoredOutcome {
     /// `[fatigue]`); the settings come from the case again.
     #[serde(default)]
     fatigue: Option<(Vec<[f64; 2]>, f64, f64)>,
+    #[serde(default)]
+    extremes: Option<ExtremesRecorder>,
 }
 
 /// File of a case's stored outcome, in its results directory.
@@ -125,6 +128,7 @@ pub fn write(out: &Path, study: &str, shard: Shard, outcome: &StudyOutcome) -> s
                 .fatigue
                 .as_ref()
                 .map(|f| (f.damage.clone(), f.window, f.cycles)),
+            extremes: c.extremes.clone(),
         };
         write_json(&out.join(&c.name).join(OUTCOME_FILE), &stored)?;
     }
@@ -240,6 +244,7 @@ pub fn merge(dirs: &[PathBuf]) -> Result<(Study, StudyOutcome), String> {
                 }),
                 _ => None,
             },
+            extremes: stored.extremes,
             occurrence: c.occurrence,
         });
     }

@@ -12,6 +12,7 @@ use rayon::prelude::*;
 use riserdyn::model::Case;
 use riserdyn::output::{RecordError, Recorder, Sample};
 use riserdyn::post::collect::{Collector, Tee};
+use riserdyn::post::extremes::ExtremesRecorder;
 use riserdyn::post::fatigue::FatigueResult;
 use riserdyn::{RunReport, Simulation};
 use riserdyn_io::results::ResultsWriter;
@@ -75,6 +76,8 @@ pub struct CaseOutcome {
     pub modal: Result<ModalAnalysis, String>,
     /// Its fatigue damage, when the case has `[fatigue]`.
     pub fatigue: Option<FatigueResult>,
+    /// The extremes along the riser (None from a shard of an earlier version).
+    pub extremes: Option<ExtremesRecorder>,
     /// The share of the time its conditions occur, when the study gives it.
     pub occurrence: Option<f64>,
 }
@@ -142,6 +145,7 @@ fn run_case(
         .map_err(|e| format!("case {}: {e}", c.name))?;
     let Tee(collected, _) = side;
     let (ended, wall_time, fatigue) = (end.ended, end.wall_time, end.fatigue);
+    let extremes = Some(end.extremes);
     Ok(CaseOutcome {
         name: c.name.clone(),
         description: c.description.clone(),
@@ -162,6 +166,7 @@ fn run_case(
             Err("not asked for (modes = 0 in the study file)".into())
         },
         fatigue,
+        extremes,
         occurrence: c.occurrence,
     })
 }

@@ -121,6 +121,7 @@ pub fn synthetic() -> (Study, StudyOutcome) {
                 laid_length: if c.name == "TB1" { 300.0 } else { 0.0 },
                 modal: Err("not computed".into()),
                 fatigue: None,
+                extremes: None,
                 occurrence: c.occurrence,
             }
         })

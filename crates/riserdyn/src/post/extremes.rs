@@ -7,6 +7,7 @@ use crate::output::{RecordError, Recorder, Sample};
 
 /// The largest and smallest value of a quantity and when they occurred.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Extreme {
     /// Largest value.
     pub max: f64,
@@ -45,6 +46,7 @@ impl Extreme {
 /// Per element the extremes of the effective tension (N), the wall tension (N) and the
 /// midpoint bending moment (N m).
 #[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ExtremesRecorder {
     /// Effective tension of each element, N.
     pub tension_effective: Vec<Extreme>,
