@@ -587,6 +587,21 @@ fn a_run_with_fatigue_writes_its_table_and_worst_point() {
         .iter()
         .all(|r| r[4] <= f.damage_max && r[4] == r[2].max(r[3])));
     assert!(f.damage_max > 0.0 && f.cycles_counted > 0.0);
+    // fields.nc has the same damage and life per element, and its records as usual.
+    let mut nc = netcdf3::FileReader::open(dir.path().join("r/fields.nc")).unwrap();
+    for (name, column) in [
+        ("fatigue_damage_plus", 2),
+        ("fatigue_damage_minus", 3),
+        ("fatigue_life", 5),
+    ] {
+        let v = nc.read_var_f64(name).unwrap();
+        let want: Vec<f64> = rows.iter().map(|r| r[column]).collect();
+        assert_eq!(v, want, "{name}");
+    }
+    assert_eq!(nc.read_var_f64("time").unwrap().len(), 301);
+    let tension = nc.read_var_f64("tension_effective").unwrap();
+    assert_eq!(tension.len(), 301 * 80);
+    assert!(tension.iter().all(|t| t.is_finite() && *t > 0.0));
     // A run without [fatigue] into the same directory leaves no stale table.
     run(&[]);
     assert!(!dir.path().join("r/fatigue.csv").exists());

@@ -35,6 +35,7 @@ fn main() -> Result<(), riserdyn::output::RecordError> {
         arc_length_node: (0..=n).map(|i| length * i as f64 / n as f64).collect(),
         planned_records: planned,
         contents: true,
+        fatigue: false,
     };
     let mut positions = vec![Vec2::ZERO; n + 1];
     let velocities = vec![Vec2::ZERO; n + 1];

@@ -26,6 +26,7 @@ pub fn layout_of(loaded: &LoadedCase, sim: &Simulation) -> ResultsLayout {
         arc_length_node: sim.arc_lengths(),
         planned_records: usize::try_from(sim.output_times().total()).unwrap_or(usize::MAX),
         contents: loaded.case.contents.flow().is_some(),
+        fatigue: loaded.case.fatigue.is_some(),
     }
 }
 
@@ -226,6 +227,8 @@ fn add_fatigue(
         riserdyn_io::results::fatigue::FILE_NAME,
         riserdyn_io::results::fatigue::table(result, &arc),
     );
+    let (plus, minus): (Vec<f64>, Vec<f64>) = result.damage.iter().map(|d| (d[0], d[1])).unzip();
+    writer.set_fatigue_fields(&plus, &minus, &result.life_years());
     let (element, fibre, damage) = result.worst();
     let s = &result.settings;
     summary.fatigue = Some(FatigueSummary {

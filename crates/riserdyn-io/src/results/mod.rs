@@ -69,6 +69,9 @@ pub struct ResultsLayout {
     /// (`internal_pressure`, `contents_density`, `contents_velocity`, identically zero)
     /// are left out of `fields.nc`.
     pub contents: bool,
+    /// Whether the run counts fatigue: `fields.nc` then has the damage and life per
+    /// element ([`netcdf::FATIGUE_FIELDS`]), written when the run ends.
+    pub fatigue: bool,
 }
 
 impl ResultsLayout {
@@ -202,6 +205,14 @@ impl ResultsWriter {
     /// Number of samples recorded so far.
     pub fn records(&self) -> usize {
         self.csv.rows()
+    }
+
+    /// Gives the damage per element at the two fibres and the life, for `fields.nc`'s
+    /// fatigue variables (without fields or fatigue in the layout, nothing).
+    pub fn set_fatigue_fields(&mut self, plus: &[f64], minus: &[f64], life: &[f64]) {
+        if let Some(fields) = &mut self.fields {
+            fields.set_fatigue(plus, minus, life);
+        }
     }
 
     /// Gives a table computed over the run (one of [`TABLES`]), written by

@@ -274,6 +274,12 @@ pub(super) fn define(
         "m",
         "unstretched arc length of the element midpoint from the lower pin",
     )?;
+    if layout.fatigue {
+        for &(name, units, long_name) in &FATIGUE_FIELDS {
+            var(&mut ds, name, &["element"], units, long_name)?;
+            ds.add_var_attr_string(name, "coordinates", "arc_length_element")?;
+        }
+    }
     for &(name, along, units, long_name) in fields(layout) {
         let (dim, coord) = match along {
             Along::Node => ("node", "arc_length_node"),
@@ -284,6 +290,27 @@ pub(super) fn define(
     }
     Ok(ds)
 }
+
+/// The fixed variables of a run that counts fatigue (`[fatigue]`), per element: the
+/// damage over the counted window at the two fibres and the life it implies, written
+/// when the run ends (NaN until then; [`FieldsNetcdf::set_fatigue`]).
+pub const FATIGUE_FIELDS: [(&str, &str, &str); 3] = [
+    (
+        "fatigue_damage_plus",
+        "1",
+        "fatigue damage over the counted window at the fibre on the side of the positive moment",
+    ),
+    (
+        "fatigue_damage_minus",
+        "1",
+        "fatigue damage over the counted window at the opposite fibre",
+    ),
+    (
+        "fatigue_life",
+        "year",
+        "fatigue life: the counted window over DFF times the larger damage",
+    ),
+];
 
 /// Streams `fields.nc`, one record per output time, atomically (see the module doc).
 #[derive(Debug)]
@@ -298,6 +325,10 @@ pub struct FieldsNetcdf {
     failed: bool,
     /// One record, big-endian, reused.
     buf: Vec<u8>,
+    /// Byte offset of the first of [`FATIGUE_FIELDS`] (with fatigue), and their values
+    /// once given.
+    fatigue_offset: Option<u64>,
+    fatigue: Option<Vec<f64>>,
     /// When the header's record count was last brought up to date.
     counted_at: Instant,
     /// Wall time between those updates ([`COUNT_INTERVAL`]; tests shorten it).
@@ -348,6 +379,12 @@ impl FieldsNetcdf {
                 .map_err(|e| out.error(&temp_path, e))?;
             w.write_var_f64("arc_length_element", &mid)
                 .map_err(|e| out.error(&temp_path, e))?;
+            if layout.fatigue {
+                for &(name, _, _) in &FATIGUE_FIELDS {
+                    w.write_var_f64(name, &vec![f64::NAN; mid.len()])
+                        .map_err(|e| out.error(&temp_path, e))?;
+                }
+            }
             // Dropped, never closed: `close` only fills unwritten records, of which
             // there are none (0 declared).
             header_end
@@ -387,6 +424,10 @@ impl FieldsNetcdf {
             )));
         }
         file.flush().map_err(|e| with_path(&temp_path, e))?;
+        // The fatigue variables follow the two arc lengths in the fixed-size data.
+        let fatigue_offset = layout
+            .fatigue
+            .then(|| header_end + 8 * (nodes + nodes - 1) as u64);
 
         Ok(Self {
             file,
@@ -396,6 +437,8 @@ impl FieldsNetcdf {
             records: 0,
             failed: false,
             buf: Vec::with_capacity(record_size),
+            fatigue_offset,
+            fatigue: None,
             counted_at: Instant::now(),
             count_interval: COUNT_INTERVAL,
         })
@@ -457,6 +500,28 @@ impl FieldsNetcdf {
         self.records
     }
 
+    /// Gives the values of [`FATIGUE_FIELDS`] (each one per element, in that order),
+    /// written by [`finish`](Self::finish); ignored by a file laid out without fatigue.
+    pub fn set_fatigue(&mut self, plus: &[f64], minus: &[f64], life: &[f64]) {
+        let elements = self.nodes - 1;
+        if [plus, minus, life].iter().all(|v| v.len() == elements) {
+            self.fatigue = Some([plus, minus, life].concat());
+        }
+    }
+
+    /// Writes the fatigue variables at their place in the fixed-size data.
+    fn write_fatigue(&mut self) -> io::Result<()> {
+        let (Some(offset), Some(values)) = (self.fatigue_offset, &self.fatigue) else {
+            return Ok(());
+        };
+        let bytes: Vec<u8> = values.iter().flat_map(|v| v.to_be_bytes()).collect();
+        let end = self.file.stream_position()?;
+        self.file.seek(SeekFrom::Start(offset))?;
+        self.file.write_all(&bytes)?;
+        self.file.seek(SeekFrom::Start(end))?;
+        Ok(())
+    }
+
     /// Sets the record count in the header, flushes, fsyncs and renames the file to
     /// its final name.
     pub fn finish(mut self) -> io::Result<()> {
@@ -467,6 +532,7 @@ impl FieldsNetcdf {
                 temp_path.display()
             )));
         }
+        self.write_fatigue().map_err(|e| with_path(&temp_path, e))?;
         self.set_record_count()
             .map_err(|e| with_path(&temp_path, e))?;
         self.file.commit()

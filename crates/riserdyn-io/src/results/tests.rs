@@ -105,6 +105,7 @@ fn layout(planned: usize) -> ResultsLayout {
         arc_length_node: vec![0.0, 100.0 / 3.0, 200.0 / 3.0, 100.0],
         planned_records: planned,
         contents: true,
+        fatigue: false,
     }
 }
 
@@ -220,6 +221,7 @@ fn an_empty_riser_s_fields_leave_the_contents_out() {
     let dir = tmp.path().join("out");
     let layout = ResultsLayout {
         contents: false,
+        fatigue: false,
         ..layout(3)
     };
     let samples: Vec<Owned> = (0..3).map(Owned::new).collect();
@@ -259,6 +261,7 @@ fn an_empty_riser_s_fields_leave_the_contents_out() {
     let on_disk = std::fs::metadata(dir.join("fields.nc")).unwrap().len();
     let with_contents = ResultsLayout {
         contents: true,
+        fatigue: false,
         ..layout.clone()
     };
     let saved = with_contents.estimated_bytes(true) - layout.estimated_bytes(true);
