@@ -93,7 +93,7 @@ struct RawStudy {
     #[serde(default = "default_fields")]
     fields: bool,
     #[serde(rename = "case", default)]
-    cases: Vec<RawCase>,
+    cases: Vec<Spanned<RawCase>>,
     #[serde(rename = "sweep", default)]
     sweeps: Vec<Spanned<RawSweep>>,
 }
@@ -576,12 +576,10 @@ pub fn load_study_str(
     // explicit cases first.
     let mut entries: Vec<Entry> = Vec::new();
     for c in raw.cases {
-        let occurrence = occurrence_of(
-            &format!("case {:?}", c.name),
-            c.occurrence,
-            c.hours_per_year,
-        )
-        .map_err(format)?;
+        let line = line_at(text, c.span().start);
+        let c = c.into_inner();
+        let what = format!("case {:?} (line {line})", c.name);
+        let occurrence = occurrence_of(&what, c.occurrence, c.hours_per_year).map_err(format)?;
         entries.push((c.name, c.description, c.set, None, occurrence));
     }
     for sweep in &raw.sweeps {
@@ -710,7 +708,7 @@ hours_per_year = [2191.5, 2191.5]
             (
                 "occurrence = 0.5",
                 "occurrence = -0.5",
-                "occurrence = -0.5: expected a probability in [0, 1]",
+                "case \"calm\" (line 4): occurrence = -0.5: expected a probability in [0, 1]",
             ),
             (
                 "occurrence = 0.5",
