@@ -267,11 +267,7 @@ pub fn analyse(c: &CaseOutcome, start_up: f64) -> CaseNumbers {
         .filter(|&p| n >= 2 * p)
         .map(|p| periodic_residual_rms(&top, p));
     let (tension, moment) = (col.tension.summary(), col.moment.summary());
-    let element_arc: Vec<f64> = c
-        .arc_length_node
-        .windows(2)
-        .map(|w| 0.5 * (w[0] + w[1]))
-        .collect();
+    let element_arc = c.arc_length_element();
     let scaled = |v: Option<(f64, f64)>| v.map(|(x, s)| (x / N_PER_KN, s));
     let mean_moment: Vec<f64> = moment.iter().map(|s| s.mean / N_PER_KN).collect();
     let last = col.snapshots.last();

@@ -44,11 +44,7 @@ pub fn section(outcome: &StudyOutcome) -> Vec<Block> {
         .iter()
         .filter_map(|c| c.extremes.as_ref().map(|x| (c, x)))
         .map(|(c, x): (_, &ExtremesRecorder)| {
-            let arc: Vec<f64> = c
-                .arc_length_node
-                .windows(2)
-                .map(|w| 0.5 * (w[0] + w[1]))
-                .collect();
+            let arc = c.arc_length_element();
             let moment = x
                 .moment
                 .iter()

@@ -52,12 +52,6 @@ pub fn section(outcome: &StudyOutcome) -> (Vec<Block>, Vec<Figure>) {
     if cases.is_empty() {
         return (Vec::new(), Vec::new());
     }
-    let element_arc = |c: &CaseOutcome| -> Vec<f64> {
-        c.arc_length_node
-            .windows(2)
-            .map(|w| 0.5 * (w[0] + w[1]))
-            .collect()
-    };
     let mut blocks = vec![
         Block::Heading(2, "Fatigue".into()),
         Block::Para(
@@ -72,7 +66,7 @@ pub fn section(outcome: &StudyOutcome) -> (Vec<Block>, Vec<Figure>) {
         .iter()
         .map(|(c, f)| {
             let (j, fibre, d) = f.worst();
-            let arc = element_arc(c);
+            let arc = c.arc_length_element();
             vec![
                 c.name.clone(),
                 f.settings.curve.name.clone(),
@@ -117,7 +111,7 @@ pub fn section(outcome: &StudyOutcome) -> (Vec<Block>, Vec<Figure>) {
         .iter()
         .map(|(_, f, _)| f.settings.dff)
         .fold(1.0, f64::max);
-    let arc = element_arc(weighted[0].0);
+    let arc = weighted[0].0.arc_length_element();
     let life: Vec<f64> = annual.iter().map(|a| 1.0 / (dff * a)).collect();
     let mut order: Vec<usize> = (0..life.len()).collect();
     order.sort_by(|&a, &b| life[a].total_cmp(&life[b]));

@@ -82,6 +82,16 @@ pub struct CaseOutcome {
     pub occurrence: Option<f64>,
 }
 
+impl CaseOutcome {
+    /// Unstretched arc length of each element's midpoint from the lower pin, m.
+    pub fn arc_length_element(&self) -> Vec<f64> {
+        self.arc_length_node
+            .windows(2)
+            .map(|w| 0.5 * (w[0] + w[1]))
+            .collect()
+    }
+}
+
 /// A whole study's results.
 #[derive(Debug)]
 pub struct StudyOutcome {

@@ -137,14 +137,6 @@ fn names(group: &[Member<'_>]) -> String {
     list(group).join(", ")
 }
 
-/// Arc length of each element's midpoint, m.
-fn element_arc(c: &CaseOutcome) -> Vec<f64> {
-    c.arc_length_node
-        .windows(2)
-        .map(|w| 0.5 * (w[0] + w[1]))
-        .collect()
-}
-
 /// Figure: a statistic of tension and moment along the riser for every case of a group.
 fn along_riser(group: &[Member<'_>], range: bool, file: &str, paper: &str, what: &str) -> Figure {
     let stat = |s: &riserdyn::post::stats::Summary| if range { s.range() } else { s.mean };
@@ -161,7 +153,7 @@ fn along_riser(group: &[Member<'_>], range: bool, file: &str, paper: &str, what:
                 let (s, f) = if moment {
                     (m.case.arc_length_node.clone(), c.moment.summary())
                 } else {
-                    (element_arc(m.case), c.tension.summary())
+                    (m.case.arc_length_element(), c.tension.summary())
                 };
                 series(
                     m,
