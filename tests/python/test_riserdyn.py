@@ -195,3 +195,43 @@ def test_warnings_are_typed_with_their_key():
     assert ("aliased-slugs", "contents.slug_wavelength") in kinds
     assert ("below-sea-floor", "riser.length") in kinds
     assert all(w["message"] for w in r.warnings)
+
+
+def test_keys_are_the_schema_the_loader_fills_in():
+    import tomllib
+    keys = {k["key"]: k for k in riserdyn.keys()}
+    assert keys["riser.length"]["required"] and keys["riser.length"]["default"] is None
+    assert keys["riser.length"]["range"][1] == 20000.0
+    assert keys["riser"]["section"]
+    assert keys["seabed.depth"]["derived"] == "sea.depth"
+    # A case that gives only what is required gets the listed defaults.
+    minimal = """
+[riser]
+length = 1400
+elements = 80
+outer_diameter = 0.396
+inner_diameter = 0.305
+mass_per_length = 165
+axial_stiffness = 5e8
+bending_stiffness = 1.208e5
+[ends]
+bottom = [0, -555]
+top = [1200, -5]
+[seabed]
+[waves]
+height = 6
+period = 10
+[simulation]
+duration = 400
+output_interval = 0.1
+"""
+    resolved = tomllib.loads(riserdyn.Case.from_toml(minimal).to_toml())
+    compared = 0
+    for key, k in keys.items():
+        value = resolved
+        for leaf in key.split("."):
+            value = value.get(leaf) if isinstance(value, dict) else None
+        if k["default"] is not None and value is not None:
+            assert value == k["default"], key
+            compared += 1
+    assert compared >= 15, compared

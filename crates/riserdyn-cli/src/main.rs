@@ -105,6 +105,12 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         overrides: Vec<String>,
     },
+    /// List the case file's keys: each key, its default ("required" when it must be
+    /// given) and what it expects, with the unit. `riserdyn keys waves` lists [waves].
+    Keys {
+        /// Only this key and the keys under it (a section such as `waves`, or a key).
+        key: Option<String>,
+    },
     /// Write the fully commented default case file (the paper's riser) to PATH.
     Init {
         /// Where to write it.
@@ -148,6 +154,7 @@ fn main() -> ExitCode {
         } => run(case.as_deref(), &out, &overrides, quiet, force),
         Command::Check { case, overrides } => check(case.as_deref(), &overrides),
         Command::Init { path, force } => init(&path, force),
+        Command::Keys { key } => keys(key.as_deref()),
         Command::Study {
             study,
             dirs,
@@ -250,6 +257,41 @@ fn output_failure(e: std::io::Error) -> Failure {
         code,
         error: e.into(),
     }
+}
+
+/// Prints the keys of the schema under `under` (all without it): key, default, what it
+/// expects.
+fn keys(under: Option<&str>) -> Result<(), Failure> {
+    use riserdyn::schema::KEYS;
+    let selected: Vec<_> = KEYS
+        .iter()
+        .filter(|k| {
+            under.is_none_or(|u| {
+                k.key == u || k.key.strip_prefix(u).is_some_and(|r| r.starts_with('.'))
+            })
+        })
+        .collect();
+    if selected.is_empty() {
+        let sections: Vec<&str> = KEYS
+            .iter()
+            .filter(|k| k.is_section())
+            .map(|k| k.key)
+            .collect();
+        return Err(input(anyhow::anyhow!(
+            "{}: not a key of the case file; expected a key or one of the sections {}",
+            under.unwrap_or_default(),
+            sections.join(", ")
+        )));
+    }
+    let width = selected.iter().map(|k| k.key.len()).max().unwrap_or(0);
+    for k in selected {
+        let default = k.default.to_string();
+        println!("{:width$}  {default}\n{:width$}  {}", k.key, "", k.expects);
+        if let Some(range) = k.range() {
+            println!("{:width$}  physical range {range}", "");
+        }
+    }
+    Ok(())
 }
 
 fn init(path: &Path, force: bool) -> Result<(), Failure> {

@@ -58,6 +58,43 @@ fn init_writes_a_case_that_checks() {
 }
 
 #[test]
+fn keys_lists_each_key_with_its_default_and_refuses_an_unknown_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = riserdyn(dir.path(), &["keys", "seabed"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    let line = |key: &str| {
+        out.lines()
+            .find(|l| l.split_whitespace().next() == Some(key))
+            .unwrap_or_else(|| panic!("{key} not listed:\n{out}"))
+            .to_string()
+    };
+    assert!(
+        line("seabed.normal_stiffness").ends_with("default 100000"),
+        "{out}"
+    );
+    assert!(
+        line("seabed.friction_coefficient").ends_with("default 0.5"),
+        "{out}"
+    );
+    assert!(line("seabed.depth").contains("default: sea.depth"), "{out}");
+    assert!(out.contains("physical range [0, 1e10]"), "{out}");
+    assert!(!out.contains("riser."), "{out}");
+    let o = riserdyn(dir.path(), &["keys"]);
+    let all = String::from_utf8_lossy(&o.stdout);
+    assert!(all
+        .lines()
+        .any(|l| l.starts_with("riser.length ") && l.ends_with("required")));
+    let o = riserdyn(dir.path(), &["keys", "seabd"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("seabd: not a key of the case file"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
 fn unknown_key_is_refused_with_its_line() {
     let o = check_edited("length = 1400.0", "lenght = 1400.0");
     assert_refused(

@@ -27,99 +27,19 @@ use std::sync::Arc;
 use miette::{LabeledSpan, NamedSource, SourceSpan};
 use riserdyn::model::{
     AxialDamping, CarriedPins, Case, Contents, Current, Discretisation, Ends, Fatigue, Flow,
-    HarmonicMotion, Integrator, IrregularSea, Mesh, MotionSample, Rao, Riser, Sea, Seabed, Section,
-    Simulation, SlugModel, SlugPhase, Start, Stretching, Vessel, VesselMotion, WaveComponent,
-    WaveKind, WaveSpectrum, WaveTheory, Waves,
+    HarmonicMotion, Integrator, Mesh, MotionSample, Rao, Riser, Sea, Seabed, Section, Simulation,
+    SlugModel, SlugPhase, Start, Stretching, Vessel, VesselMotion, WaveComponent, WaveKind,
+    WaveSpectrum, WaveTheory, Waves,
 };
+use riserdyn::schema::{allowed_keys, expectation, parent_of};
 use riserdyn::Vec2;
 use serde::{Deserialize, Serialize};
 use toml::de::{DeTable, DeValue};
 use toml::Spanned;
 
-/// Defaults of the optional keys (the values `cases/default.toml` documents).
-pub mod defaults {
-    /// `riser.poisson_ratio`: an incompressible wall, OrcaFlex's default (docs/model.md, "Axial: wall and effective tension").
-    pub const POISSON_RATIO: f64 = 0.5;
-    /// `riser.damping_ratio` (damping = "element-ratio"), paper Table 1.
-    pub const DAMPING_RATIO: f64 = 0.2;
-    /// `riser.drag_coefficient`, paper Table 1.
-    pub const DRAG_COEFFICIENT: f64 = 1.0;
-    /// `riser.added_mass_coefficient`, paper Table 1.
-    pub const ADDED_MASS_COEFFICIENT: f64 = 1.0;
-    /// `ends.*_motion.phase`, rad.
-    pub const MOTION_PHASE: f64 = 0.0;
-    /// `sea.density`, kg/m³, paper Table 1.
-    pub const SEA_DENSITY: f64 = 1024.0;
-    /// `sea.gravity`, m/s².
-    pub const GRAVITY: f64 = 9.81;
-    /// `waves.phase`, rad.
-    pub const WAVE_PHASE: f64 = 0.0;
-    /// `waves.ramp`, s: no build-up, as in the paper.
-    pub const WAVE_RAMP: f64 = 0.0;
-    /// `waves.components` of a spectrum (OrcaFlex's default is 100 per direction; 200
-    /// keeps a 3-hour record from repeating its band structure).
-    pub const WAVE_COMPONENTS: usize = 200;
-    /// `waves.frequency_range` of a spectrum, as multiples of the peak frequency 1/T_p:
-    /// [0.5, 3] holds 99 % of a JONSWAP or Pierson-Moskowitz spectrum's energy.
-    pub const WAVE_FREQUENCY_RANGE: (f64, f64) = (0.5, 3.0);
-    /// `waves.seed`.
-    pub const WAVE_SEED: u64 = 1;
-    /// `seabed.normal_stiffness`, N/m³: OrcaFlex's default seabed normal stiffness.
-    pub const SEABED_NORMAL_STIFFNESS: f64 = 1e5;
-    /// `seabed.normal_damping`, N s/m³.
-    pub const SEABED_NORMAL_DAMPING: f64 = 0.0;
-    /// `seabed.friction_coefficient`.
-    pub const SEABED_FRICTION_COEFFICIENT: f64 = 0.5;
-    /// `seabed.friction_velocity`, m/s.
-    pub const SEABED_FRICTION_VELOCITY: f64 = 0.01;
-    /// `fatigue.scf`: no stress concentration (a plain pipe; a weld's SCF is the
-    /// user's to give).
-    pub const FATIGUE_SCF: f64 = 1.0;
-    /// `fatigue.dff`: no design factor (the life as computed; DNV-OS-F201's 3, 6 or 10
-    /// by safety class are the user's to give).
-    pub const FATIGUE_DFF: f64 = 1.0;
-    /// `contents.liquid_density` (slug), kg/m³, paper section 4.
-    pub const LIQUID_DENSITY: f64 = 900.0;
-    /// `contents.gas_density` (slug), kg/m³, paper section 4.
-    pub const GAS_DENSITY: f64 = 500.0;
-    /// `contents.slug_wavelength_min` (slug, inclination), m: 8 D_i (eq. 27), the
-    /// shortest wavelength of Table 2 (docs/model.md, "Internal flow").
-    pub const SLUG_WAVELENGTH_MIN: f64 = 2.44;
-    /// `contents.slug_wavelength_max` (slug, inclination), m: the longest wavelength of
-    /// Table 2 (docs/model.md, "Internal flow").
-    pub const SLUG_WAVELENGTH_MAX: f64 = 10.5;
-    /// `contents.velocity` (steady, slug), U_m, m/s, paper section 4.
-    pub const FLOW_VELOCITY: f64 = 6.0;
-    /// `contents.inlet_overpressure` (steady, slug), Pa, paper section 4.
-    pub const INLET_OVERPRESSURE: f64 = 1e6;
-    /// `contents.roughness` (steady, slug), m: commercial steel (docs/model.md, "Internal flow").
-    pub const ROUGHNESS: f64 = 4.5e-5;
-    /// `contents.in_inertia` (steady, slug): the contents move with the pipe
-    /// (docs/model.md, "Mass and added mass"); the paper's variant is `false`.
-    pub const IN_INERTIA: bool = true;
-    /// `contents.coriolis` (steady, slug): no Coriolis-type force, as in the paper
-    /// (docs/model.md, "Internal flow").
-    pub const CORIOLIS: bool = false;
-    /// `simulation.rtol` (dormand-prince).
-    pub const RTOL: f64 = 1e-6;
-    /// `simulation.atol` (dormand-prince), m and m/s.
-    pub const ATOL: f64 = 1e-6;
-    /// `simulation.max_step` (dormand-prince), s.
-    pub const MAX_STEP: f64 = 0.05;
-    /// `simulation.courant` (rk4).
-    pub const COURANT: f64 = 0.9;
-    /// `simulation.spectral_radius` (generalized-alpha): damps the modes far above the
-    /// step's resolution by 0.7 per step (3 % left after 10 steps) while keeping the
-    /// resolved ones (bench/implicit_accuracy.py: T2's slug line within 4 % at the
-    /// default step, against 5.4 % with Flexcom's 0.4).
-    pub const SPECTRAL_RADIUS: f64 = 0.7;
-    /// `simulation.newton_tolerance` (generalized-alpha), N of axial force.
-    pub const NEWTON_TOLERANCE: f64 = 10.0;
-    /// `simulation.newton_iterations` (generalized-alpha).
-    pub const NEWTON_ITERATIONS: usize = 20;
-    /// `name` when the origin is not a `.toml` file name.
-    pub const NAME: &str = "case";
-}
+/// Defaults of the optional keys (the values `cases/default.toml` documents), from the
+/// library's schema.
+pub use riserdyn::schema::defaults;
 
 // ---------------------------------------------------------------------------------------
 // Public API
@@ -431,358 +351,6 @@ fn line_of(text: &str, offset: usize) -> usize {
         .filter(|&&b| b == b'\n')
         .count()
         + 1
-}
-
-// ---------------------------------------------------------------------------------------
-// The keys of the case file, with what each expects (for the messages)
-// ---------------------------------------------------------------------------------------
-
-/// Every key of the case file and what it expects, with the unit. The parent of a key
-/// is its section; the keys of a section are what the section allows.
-const KEYS: &[(&str, &str)] = &[
-    ("name", "a string (free text)"),
-    ("riser", "a table [riser]"),
-    ("riser.length", "a number > 0, the unstretched length (m)"),
-    (
-        "riser.elements",
-        "an integer ≥ 2, the number of equal elements (or [[riser.sections]] instead)",
-    ),
-    (
-        "riser.sections",
-        "an array of [[riser.sections]] tables, each with length and element_length (m), \
-         instead of riser.elements",
-    ),
-    (
-        "riser.sections.length",
-        "a number > 0, the section's unstretched length (m)",
-    ),
-    (
-        "riser.sections.element_length",
-        "a number > 0 and ≤ the section's length, its largest element length (m)",
-    ),
-    (
-        "riser.outer_diameter",
-        "a number > 0, the outer diameter (m)",
-    ),
-    (
-        "riser.inner_diameter",
-        "a number ≥ 0 below riser.outer_diameter, the bore (m)",
-    ),
-    (
-        "riser.mass_per_length",
-        "a number > 0, the structural mass per length (kg/m)",
-    ),
-    ("riser.axial_stiffness", "a number > 0, EA (N)"),
-    ("riser.bending_stiffness", "a number ≥ 0, EJ (N m^2)"),
-    ("riser.poisson_ratio", "a number in [0, 0.5] (-)"),
-    (
-        "riser.damping",
-        "one of \"element-ratio\", \"material\", \"rayleigh\"",
-    ),
-    (
-        "riser.damping_ratio",
-        "a number ≥ 0, the critical damping ratio of each element (-) \
-         (damping = \"element-ratio\")",
-    ),
-    (
-        "riser.axial_damping",
-        "a number ≥ 0, the material damping coefficient c_a (N s) (damping = \"material\")",
-    ),
-    (
-        "riser.rayleigh_stiffness",
-        "a number ≥ 0, the stiffness-proportional coefficient beta (s) \
-         (damping = \"rayleigh\")",
-    ),
-    ("riser.drag_coefficient", "a number ≥ 0 (-)"),
-    ("riser.added_mass_coefficient", "a number ≥ 0 (-)"),
-    ("ends", "a table [ends]"),
-    ("ends.bottom", "a point [x, y] (m), y < 0"),
-    ("ends.top", "a point [x, y] (m), y < 0"),
-    ("ends.bottom_motion", "a table [ends.bottom_motion]"),
-    ("ends.bottom_motion.amplitude", "an amplitude [ax, ay] (m)"),
-    ("ends.bottom_motion.period", "a number > 0 (s)"),
-    ("ends.bottom_motion.phase", "a finite number (rad)"),
-    ("ends.bottom_motion.ramp", "a number ≥ 0 (s)"),
-    ("ends.top_motion", "a table [ends.top_motion]"),
-    ("ends.top_motion.amplitude", "an amplitude [ax, ay] (m)"),
-    ("ends.top_motion.period", "a number > 0 (s)"),
-    ("ends.top_motion.phase", "a finite number (rad)"),
-    ("ends.top_motion.ramp", "a number ≥ 0 (s)"),
-    ("ends.vessel", "a table [ends.vessel]"),
-    (
-        "ends.vessel.reference",
-        "a point [x, y] (m), the vessel's motion reference point at rest",
-    ),
-    (
-        "ends.vessel.offset",
-        "a number, the vessel's mean surge offset (m)",
-    ),
-    (
-        "ends.vessel.carries",
-        "one of \"top\", \"bottom\", \"both\"",
-    ),
-    (
-        "ends.vessel.raos",
-        "an array of rows [period (s), surge (m/m), surge lag (deg), heave (m/m), heave lag \
-         (deg), pitch (deg/m), pitch lag (deg)]",
-    ),
-    (
-        "ends.vessel.motion_file",
-        "a CSV file name (relative to the case file) with columns time, x, y[, pitch]",
-    ),
-    ("sea", "a table [sea]"),
-    ("sea.density", "a number > 0 (kg/m^3)"),
-    ("sea.gravity", "a number > 0 (m/s^2)"),
-    ("sea.depth", "a number > 0 (m)"),
-    ("waves", "a table [waves]"),
-    (
-        "waves.kind",
-        "one of \"regular\", \"jonswap\", \"pierson-moskowitz\", \"spectrum\", \"components\"",
-    ),
-    ("waves.height", "a number ≥ 0, crest to trough (m)"),
-    ("waves.period", "a number > 0 (s)"),
-    ("waves.phase", "a finite number (rad)"),
-    ("waves.significant_height", "a number > 0, H_s = 4 √m0 (m)"),
-    ("waves.peak_period", "a number > 0 (s)"),
-    (
-        "waves.gamma",
-        "a number in [1, 7], the JONSWAP peak enhancement factor (-)",
-    ),
-    (
-        "waves.components",
-        "an integer ≥ 1, the number of components of the spectrum",
-    ),
-    (
-        "waves.frequency_range",
-        "a range [f_lo, f_hi] (Hz), 0 < f_lo < f_hi",
-    ),
-    (
-        "waves.discretisation",
-        "one of \"equal-energy\", \"random\"",
-    ),
-    (
-        "waves.seed",
-        "a non-negative integer, the seed of the random phases",
-    ),
-    (
-        "waves.spectrum_table",
-        "an array of [f (Hz), S (m²/Hz)] pairs, f increasing",
-    ),
-    (
-        "waves.component_table",
-        "an array of [amplitude (m), period (s), phase (rad)] triples",
-    ),
-    (
-        "waves.elevation_x",
-        "a number, the x of the elevation output (m)",
-    ),
-    ("waves.theory", "one of \"deep\", \"finite\""),
-    (
-        "waves.stretching",
-        "one of \"wheeler\", \"vertical\", \"none\"",
-    ),
-    ("waves.ramp", "a number ≥ 0 (s)"),
-    ("current", "a table [current]"),
-    (
-        "current.profile",
-        "an array of [y (m, ≤ 0), u (m/s)] pairs ordered by decreasing y",
-    ),
-    ("seabed", "a table [seabed]"),
-    ("seabed.depth", "a number > 0 (m)"),
-    ("seabed.normal_stiffness", "a number ≥ 0 (N/m^3)"),
-    ("seabed.normal_damping", "a number ≥ 0 (N s/m^3)"),
-    ("seabed.friction_coefficient", "a number ≥ 0 (-)"),
-    ("seabed.friction_velocity", "a number > 0 (m/s)"),
-    ("contents", "a table [contents]"),
-    ("contents.model", "one of \"none\", \"steady\", \"slug\""),
-    (
-        "contents.density",
-        "a number > 0, the density of the contents (kg/m^3) (model = \"steady\")",
-    ),
-    (
-        "contents.liquid_density",
-        "a number > 0 above contents.gas_density (kg/m^3) (model = \"slug\")",
-    ),
-    (
-        "contents.gas_density",
-        "a number ≥ 0 below contents.liquid_density (kg/m^3) (model = \"slug\")",
-    ),
-    (
-        "contents.slug_model",
-        "one of \"constant\", \"inclination\" (model = \"slug\")",
-    ),
-    (
-        "contents.slug_wavelength",
-        "a number > 0, the slug wavelength (m) (slug_model = \"constant\")",
-    ),
-    (
-        "contents.slug_wavelength_min",
-        "a number > 0, the wavelength at the steepest inclination (m) \
-         (slug_model = \"inclination\")",
-    ),
-    (
-        "contents.slug_wavelength_max",
-        "a number above contents.slug_wavelength_min, the wavelength at the flattest \
-         inclination (m) (slug_model = \"inclination\")",
-    ),
-    (
-        "contents.inclination_min",
-        "an angle in [-pi/2, pi/2] (rad) (slug_model = \"inclination\")",
-    ),
-    (
-        "contents.inclination_max",
-        "an angle in [-pi/2, pi/2] above contents.inclination_min (rad) \
-         (slug_model = \"inclination\")",
-    ),
-    (
-        "contents.slug_phase",
-        "\"paper\" or \"integrated\" (slug_model = \"inclination\")",
-    ),
-    (
-        "contents.velocity",
-        "a number ≥ 0, the mean velocity U_m (m/s) (model = \"steady\" or \"slug\")",
-    ),
-    (
-        "contents.inlet_overpressure",
-        "a finite number, the pressure over the external one at the lower pin (Pa) \
-         (model = \"steady\" or \"slug\")",
-    ),
-    (
-        "contents.roughness",
-        "a number ≥ 0, the bore's sand roughness (m) (model = \"steady\" or \"slug\")",
-    ),
-    (
-        "contents.in_inertia",
-        "true or false (model = \"steady\" or \"slug\")",
-    ),
-    (
-        "contents.coriolis",
-        "true or false (model = \"steady\" or \"slug\")",
-    ),
-    ("simulation", "a table [simulation]"),
-    ("simulation.duration", "a number > 0 (s)"),
-    (
-        "simulation.output_interval",
-        "a number > 0 and ≤ simulation.duration (s)",
-    ),
-    (
-        "simulation.integrator",
-        "one of \"generalized-alpha\", \"rk4\", \"dormand-prince\"",
-    ),
-    ("simulation.rtol", "a number in (0, 1) (dormand-prince)"),
-    (
-        "simulation.atol",
-        "a number > 0 (m and m/s) (dormand-prince)",
-    ),
-    ("simulation.max_step", "a number > 0 (s) (dormand-prince)"),
-    (
-        "simulation.time_step",
-        "a number > 0 (s) (generalized-alpha, rk4)",
-    ),
-    (
-        "simulation.spectral_radius",
-        "a number in [0, 1] (generalized-alpha)",
-    ),
-    (
-        "simulation.newton_tolerance",
-        "a number > 0 (N) (generalized-alpha)",
-    ),
-    (
-        "simulation.newton_iterations",
-        "an integer ≥ 1 (generalized-alpha)",
-    ),
-    ("simulation.courant", "a number in (0, 1] (rk4)"),
-    ("simulation.start", "one of \"static\", \"catenary\""),
-    ("fatigue", "a table [fatigue]"),
-    (
-        "fatigue.curve",
-        "a DNV-RP-C203 S-N curve, <B1|B2|C|C1|C2|D|E|F|F1|F3|G|W1|W2|W3>-<air|seawater-cp> \
-         (e.g. \"D-seawater-cp\"), or \"user\" (with fatigue.segments and fatigue.knees)",
-    ),
-    (
-        "fatigue.scf",
-        "a number > 0, the stress concentration factor (-)",
-    ),
-    ("fatigue.dff", "a number > 0, the design fatigue factor (-)"),
-    (
-        "fatigue.start_time",
-        "a number ≥ 0 below simulation.duration: samples before it are not counted (s)",
-    ),
-    (
-        "fatigue.segments",
-        "an array of [log10 a, m] pairs, from the fewest cycles to the most (stress range \
-         in MPa) (curve = \"user\")",
-    ),
-    (
-        "fatigue.knees",
-        "an array of cycle counts where each segment after the first takes over \
-         (curve = \"user\")",
-    ),
-    (
-        "fatigue.steel_area",
-        "a number > 0, the steel area of the section (m^2); default from the diameters",
-    ),
-    (
-        "fatigue.section_modulus",
-        "a number > 0, the elastic section modulus 2 I / D_o (m^3); default from the \
-         diameters",
-    ),
-    (
-        "fatigue.thickness_exponent",
-        "a number ≥ 0, the exponent k of the thickness effect (-) (curve = \"user\")",
-    ),
-];
-
-/// The key without array indices: `current.profile[2][0]` → `current.profile`,
-/// `riser.sections[1].length` → `riser.sections.length`.
-fn schema_key(key: &str) -> String {
-    let mut out = String::with_capacity(key.len());
-    let mut depth = 0;
-    for ch in key.chars() {
-        match ch {
-            '[' => depth += 1,
-            ']' => depth -= 1,
-            _ if depth == 0 => out.push(ch),
-            _ => {}
-        }
-    }
-    out
-}
-
-fn parent_of(key: &str) -> &str {
-    key.rfind('.').map_or("", |i| &key[..i])
-}
-
-fn expectation(key: &str) -> &'static str {
-    let key = schema_key(key);
-    let key = key.as_str();
-    KEYS.iter()
-        .find(|(k, _)| *k == key)
-        .map_or("a key of the case file", |(_, e)| e)
-}
-
-/// What a section allows: `name, [riser], …` at the top, `length, elements, …` in
-/// `[riser]`.
-fn allowed_keys(section: &str) -> String {
-    let section = schema_key(section);
-    let section = section.as_str();
-    let tables: Vec<&str> = KEYS
-        .iter()
-        .filter(|(_, e)| e.starts_with("a table"))
-        .map(|(k, _)| *k)
-        .collect();
-    KEYS.iter()
-        .filter(|(k, _)| parent_of(k) == section)
-        .map(|(k, _)| {
-            let leaf = &k[k.rfind('.').map_or(0, |i| i + 1)..];
-            if tables.contains(k) {
-                format!("[{k}]")
-            } else {
-                leaf.to_string()
-            }
-        })
-        .collect::<Vec<_>>()
-        .join(", ")
 }
 
 fn section_name(section: &str) -> String {
@@ -1246,19 +814,11 @@ struct RawVessel {
     #[serde(skip_serializing_if = "Option::is_none")]
     offset: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    carries: Option<RawCarried>,
+    carries: Option<CarriedPins>,
     #[serde(skip_serializing_if = "Option::is_none")]
     raos: Option<Vec<Numbers<7>>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     motion_file: Option<String>,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "kebab-case")]
-enum RawCarried {
-    Top,
-    Bottom,
-    Both,
 }
 
 impl RawVessel {
@@ -1283,11 +843,7 @@ impl RawVessel {
         Self {
             reference: Some(pair(v.reference)),
             offset: Some(v.offset),
-            carries: Some(match v.carries {
-                CarriedPins::Top => RawCarried::Top,
-                CarriedPins::Bottom => RawCarried::Bottom,
-                CarriedPins::Both => RawCarried::Both,
-            }),
+            carries: Some(v.carries),
             raos,
             motion_file,
         }
@@ -1409,7 +965,7 @@ struct RawWaves {
     #[serde(skip_serializing_if = "Option::is_none")]
     frequency_range: Option<Pair>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    discretisation: Option<RawDiscretisation>,
+    discretisation: Option<Discretisation>,
     #[serde(skip_serializing_if = "Option::is_none")]
     seed: Option<u64>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -1417,21 +973,13 @@ struct RawWaves {
     #[serde(skip_serializing_if = "Option::is_none")]
     component_table: Option<Vec<Numbers<3>>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    theory: Option<RawTheory>,
+    theory: Option<WaveTheory>,
     #[serde(skip_serializing_if = "Option::is_none")]
     ramp: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     elevation_x: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    stretching: Option<RawStretching>,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "kebab-case")]
-enum RawStretching {
-    Wheeler,
-    Vertical,
-    None,
+    stretching: Option<Stretching>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
@@ -1516,28 +1064,14 @@ fn drop_replaced_wave_keys(
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "kebab-case")]
-enum RawDiscretisation {
-    EqualEnergy,
-    Random,
-}
-
 impl RawWaves {
     /// Every key of `w`, defaults filled in.
     fn resolved(w: &Waves) -> Self {
         let mut raw = RawWaves {
-            theory: Some(match w.theory {
-                WaveTheory::Deep => RawTheory::Deep,
-                WaveTheory::Finite => RawTheory::Finite,
-            }),
+            theory: Some(w.theory),
             ramp: Some(w.ramp),
             elevation_x: w.elevation_x,
-            stretching: Some(match w.stretching {
-                Stretching::Wheeler => RawStretching::Wheeler,
-                Stretching::Vertical => RawStretching::Vertical,
-                Stretching::None => RawStretching::None,
-            }),
+            stretching: Some(w.stretching),
             ..RawWaves::default()
         };
         let sea = match &w.kind {
@@ -1587,20 +1121,10 @@ impl RawWaves {
         }
         raw.components = Some(sea.components);
         raw.frequency_range = Some(Numbers([sea.frequency_range.0, sea.frequency_range.1]));
-        raw.discretisation = Some(match sea.discretisation {
-            Discretisation::EqualEnergy => RawDiscretisation::EqualEnergy,
-            Discretisation::Random => RawDiscretisation::Random,
-        });
+        raw.discretisation = Some(sea.discretisation);
         raw.seed = Some(sea.seed);
         raw
     }
-}
-
-#[derive(Clone, Copy, Debug, Deserialize, Serialize)]
-#[serde(rename_all = "kebab-case")]
-enum RawTheory {
-    Deep,
-    Finite,
 }
 
 #[derive(Debug, Default, Deserialize, Serialize)]
@@ -1649,7 +1173,7 @@ struct RawContents {
     #[serde(skip_serializing_if = "Option::is_none")]
     inclination_max: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    slug_phase: Option<RawSlugPhase>,
+    slug_phase: Option<SlugPhase>,
     #[serde(skip_serializing_if = "Option::is_none")]
     velocity: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -1678,31 +1202,6 @@ impl RawContentsModel {
             RawContentsModel::None => "none",
             RawContentsModel::Steady => "steady",
             RawContentsModel::Slug => "slug",
-        }
-    }
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "kebab-case")]
-enum RawSlugPhase {
-    Paper,
-    Integrated,
-}
-
-impl From<RawSlugPhase> for SlugPhase {
-    fn from(p: RawSlugPhase) -> Self {
-        match p {
-            RawSlugPhase::Paper => SlugPhase::Paper,
-            RawSlugPhase::Integrated => SlugPhase::Integrated,
-        }
-    }
-}
-
-impl From<SlugPhase> for RawSlugPhase {
-    fn from(p: SlugPhase) -> Self {
-        match p {
-            SlugPhase::Paper => RawSlugPhase::Paper,
-            SlugPhase::Integrated => RawSlugPhase::Integrated,
         }
     }
 }
@@ -1908,14 +1407,7 @@ struct RawSimulation {
     #[serde(skip_serializing_if = "Option::is_none")]
     newton_iterations: Option<usize>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    start: Option<RawStart>,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "kebab-case")]
-enum RawStart {
-    Static,
-    Catenary,
+    start: Option<Start>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
@@ -2010,7 +1502,7 @@ impl RawContents {
                         slug_wavelength_max: Some(*wavelength_max),
                         inclination_min: *inclination_min,
                         inclination_max: *inclination_max,
-                        slug_phase: Some((*phase).into()),
+                        slug_phase: Some(*phase),
                         ..raw
                     },
                 };
@@ -2058,10 +1550,7 @@ impl RawCase {
         let mut simulation = RawSimulation {
             duration: Some(case.simulation.duration),
             output_interval: Some(case.simulation.output_interval),
-            start: Some(match case.simulation.start {
-                Start::Static => RawStart::Static,
-                Start::Catenary => RawStart::Catenary,
-            }),
+            start: Some(case.simulation.start),
             ..RawSimulation::default()
         };
         match case.simulation.integrator {
@@ -2179,12 +1668,11 @@ impl Conversion {
     fn motion(&mut self, key: &str, m: Option<RawMotion>) -> Option<HarmonicMotion> {
         let m = m?;
         let period = self.number(&format!("{key}.period"), m.period);
-        Some(HarmonicMotion {
-            amplitude: self.point(&format!("{key}.amplitude"), m.amplitude),
-            period,
-            phase: m.phase.unwrap_or(defaults::MOTION_PHASE),
-            ramp: m.ramp.unwrap_or(period),
-        })
+        let mut motion =
+            HarmonicMotion::new(self.point(&format!("{key}.amplitude"), m.amplitude), period);
+        set(&mut motion.phase, m.phase);
+        set(&mut motion.ramp, m.ramp);
+        Some(motion)
     }
 
     /// A key that belongs to other choices of the selector `selector` (a dotted key
@@ -2266,16 +1754,10 @@ impl Conversion {
                 VesselMotion::Raos(Vec::new())
             }
         };
-        Vessel {
-            reference: self.point("ends.vessel.reference", v.reference),
-            offset: v.offset.unwrap_or(0.0),
-            carries: match v.carries.unwrap_or(RawCarried::Top) {
-                RawCarried::Top => CarriedPins::Top,
-                RawCarried::Bottom => CarriedPins::Bottom,
-                RawCarried::Both => CarriedPins::Both,
-            },
-            motion,
-        }
+        let mut vessel = Vessel::new(self.point("ends.vessel.reference", v.reference), motion);
+        set(&mut vessel.offset, v.offset);
+        set(&mut vessel.carries, v.carries);
+        vessel
     }
 
     /// The waves of the chosen kind, with its defaults; every key given that does not
@@ -2299,7 +1781,7 @@ impl Conversion {
                     .map(|Numbers([log_a, m])| Segment { log_a, m })
                     .collect(),
                 knees: self.required("fatigue.knees", f.knees, Vec::new()),
-                thickness_exponent: f.thickness_exponent.unwrap_or(0.0),
+                thickness_exponent: f.thickness_exponent.unwrap_or(defaults::THICKNESS_EXPONENT),
             }
         } else {
             for (key, given) in user_keys {
@@ -2327,14 +1809,13 @@ impl Conversion {
                 SnCurve::dnv("D-air").expect("a DNV curve")
             })
         };
-        Fatigue {
-            curve,
-            scf: f.scf.unwrap_or(defaults::FATIGUE_SCF),
-            dff: f.dff.unwrap_or(defaults::FATIGUE_DFF),
-            start_time: f.start_time.unwrap_or(0.0),
-            steel_area: f.steel_area,
-            section_modulus: f.section_modulus,
-        }
+        let mut fatigue = Fatigue::new(curve);
+        set(&mut fatigue.scf, f.scf);
+        set(&mut fatigue.dff, f.dff);
+        set(&mut fatigue.start_time, f.start_time);
+        fatigue.steel_area = f.steel_area;
+        fatigue.section_modulus = f.section_modulus;
+        fatigue
     }
 
     fn waves(&mut self, w: RawWaves) -> Waves {
@@ -2363,58 +1844,29 @@ impl Conversion {
                 );
             }
         }
-        let theory = match w.theory.unwrap_or(RawTheory::Deep) {
-            RawTheory::Deep => WaveTheory::Deep,
-            RawTheory::Finite => WaveTheory::Finite,
-        };
-        let ramp = w.ramp.unwrap_or(defaults::WAVE_RAMP);
-        let stretching = match w.stretching {
-            None => Stretching::default(),
-            Some(RawStretching::Wheeler) => Stretching::Wheeler,
-            Some(RawStretching::Vertical) => Stretching::Vertical,
-            Some(RawStretching::None) => Stretching::None,
-        };
-        let regular = |c: &mut Self| WaveKind::Regular {
-            height: c.number("waves.height", w.height),
-            period: c.number("waves.period", w.period),
-            phase: w.phase.unwrap_or(defaults::WAVE_PHASE),
-        };
         let spectrum = match kind {
-            Regular => {
-                return Waves {
-                    kind: regular(self),
-                    theory,
-                    ramp,
-                    elevation_x: w.elevation_x,
-                    stretching,
-                }
-            }
+            Regular => None,
             Jonswap => {
-                let significant_height =
-                    self.number("waves.significant_height", w.significant_height);
-                let peak_period = self.number("waves.peak_period", w.peak_period);
-                WaveSpectrum::Jonswap {
-                    significant_height,
-                    peak_period,
-                    gamma: w.gamma.unwrap_or_else(|| {
-                        riserdyn::environment::spectrum::default_gamma(
-                            significant_height,
-                            peak_period,
-                        )
-                    }),
+                let mut spectrum = WaveSpectrum::jonswap(
+                    self.number("waves.significant_height", w.significant_height),
+                    self.number("waves.peak_period", w.peak_period),
+                );
+                if let WaveSpectrum::Jonswap { gamma, .. } = &mut spectrum {
+                    set(gamma, w.gamma);
                 }
+                Some(spectrum)
             }
-            PiersonMoskowitz => WaveSpectrum::PiersonMoskowitz {
+            PiersonMoskowitz => Some(WaveSpectrum::PiersonMoskowitz {
                 significant_height: self.number("waves.significant_height", w.significant_height),
                 peak_period: self.number("waves.peak_period", w.peak_period),
-            },
-            Spectrum => WaveSpectrum::Table(
+            }),
+            Spectrum => Some(WaveSpectrum::Table(
                 self.required("waves.spectrum_table", w.spectrum_table, Vec::new())
                     .into_iter()
                     .map(|Numbers([f, s])| (f, s))
                     .collect(),
-            ),
-            Components => WaveSpectrum::Components(
+            )),
+            Components => Some(WaveSpectrum::Components(
                 self.required("waves.component_table", w.component_table, Vec::new())
                     .into_iter()
                     .map(|Numbers([amplitude, period, phase])| WaveComponent {
@@ -2423,38 +1875,32 @@ impl Conversion {
                         phase,
                     })
                     .collect(),
-            ),
+            )),
         };
-        // A spectrum's default range follows its peak; a table's is the table's.
-        let frequency_range = match (&w.frequency_range, &spectrum) {
-            (Some(Numbers([lo, hi])), _) => (*lo, *hi),
-            (None, WaveSpectrum::Table(points)) => (
-                points.first().map_or(f64::NAN, |p| p.0).max(1e-6),
-                points.last().map_or(f64::NAN, |p| p.0),
+        let mut waves = match spectrum {
+            None => Waves::regular(
+                self.number("waves.height", w.height),
+                self.number("waves.period", w.period),
             ),
-            (None, WaveSpectrum::Jonswap { peak_period, .. })
-            | (None, WaveSpectrum::PiersonMoskowitz { peak_period, .. }) => {
-                let (lo, hi) = defaults::WAVE_FREQUENCY_RANGE;
-                (lo / peak_period, hi / peak_period)
+            Some(spectrum) => Waves::irregular(spectrum),
+        };
+        match &mut waves.kind {
+            WaveKind::Regular { phase, .. } => set(phase, w.phase),
+            WaveKind::Irregular(sea) => {
+                set(&mut sea.components, w.components);
+                set(
+                    &mut sea.frequency_range,
+                    w.frequency_range.map(|Numbers([lo, hi])| (lo, hi)),
+                );
+                set(&mut sea.discretisation, w.discretisation);
+                set(&mut sea.seed, w.seed);
             }
-            (None, WaveSpectrum::Components(_)) => (f64::NAN, f64::NAN),
-        };
-        Waves {
-            kind: WaveKind::Irregular(IrregularSea {
-                spectrum,
-                components: w.components.unwrap_or(defaults::WAVE_COMPONENTS),
-                frequency_range,
-                discretisation: match w.discretisation.unwrap_or(RawDiscretisation::EqualEnergy) {
-                    RawDiscretisation::EqualEnergy => Discretisation::EqualEnergy,
-                    RawDiscretisation::Random => Discretisation::Random,
-                },
-                seed: w.seed.unwrap_or(defaults::WAVE_SEED),
-            }),
-            theory,
-            ramp,
-            elevation_x: w.elevation_x,
-            stretching,
         }
+        set(&mut waves.theory, w.theory);
+        set(&mut waves.ramp, w.ramp);
+        waves.elevation_x = w.elevation_x;
+        set(&mut waves.stretching, w.stretching);
+        waves
     }
 
     /// The mesh: `riser.elements` or `[[riser.sections]]`, one of the two.
@@ -2514,9 +1960,13 @@ impl Conversion {
             }
         }
         match kind {
-            RawDamping::ElementRatio => AxialDamping::ElementRatio {
-                damping_ratio: r.damping_ratio.unwrap_or(defaults::DAMPING_RATIO),
-            },
+            RawDamping::ElementRatio => {
+                let mut damping = AxialDamping::default();
+                if let AxialDamping::ElementRatio { damping_ratio } = &mut damping {
+                    set(damping_ratio, r.damping_ratio);
+                }
+                damping
+            }
             RawDamping::Material => AxialDamping::Material {
                 axial_damping: self.number("riser.axial_damping", r.axial_damping),
             },
@@ -2556,41 +2006,61 @@ impl Conversion {
                 location: Location::Unknown,
             });
         }
-        let flow = Flow {
-            velocity: k.velocity.unwrap_or(defaults::FLOW_VELOCITY),
-            inlet_overpressure: k.inlet_overpressure.unwrap_or(defaults::INLET_OVERPRESSURE),
-            roughness: k.roughness.unwrap_or(defaults::ROUGHNESS),
-            in_inertia: k.in_inertia.unwrap_or(defaults::IN_INERTIA),
-            coriolis: k.coriolis.unwrap_or(defaults::CORIOLIS),
-        };
+        let mut flow = Flow::default();
+        set(&mut flow.velocity, k.velocity);
+        set(&mut flow.inlet_overpressure, k.inlet_overpressure);
+        set(&mut flow.roughness, k.roughness);
+        set(&mut flow.in_inertia, k.in_inertia);
+        set(&mut flow.coriolis, k.coriolis);
         match choice.model {
             RawContentsModel::None => Contents::None,
             RawContentsModel::Steady => Contents::Steady {
                 density: self.number("contents.density", k.density),
                 flow,
             },
-            RawContentsModel::Slug => Contents::Slug {
-                liquid_density: k.liquid_density.unwrap_or(defaults::LIQUID_DENSITY),
-                gas_density: k.gas_density.unwrap_or(defaults::GAS_DENSITY),
-                model: match choice.slug_model {
+            RawContentsModel::Slug => {
+                let mut model = match choice.slug_model {
                     RawSlugModel::Constant => SlugModel::Constant {
                         wavelength: self.number("contents.slug_wavelength", k.slug_wavelength),
                     },
-                    RawSlugModel::Inclination => SlugModel::Inclination {
-                        wavelength_min: k
-                            .slug_wavelength_min
-                            .unwrap_or(defaults::SLUG_WAVELENGTH_MIN),
-                        wavelength_max: k
-                            .slug_wavelength_max
-                            .unwrap_or(defaults::SLUG_WAVELENGTH_MAX),
-                        inclination_min: k.inclination_min,
-                        inclination_max: k.inclination_max,
-                        phase: k.slug_phase.map_or(SlugPhase::default(), Into::into),
-                    },
-                },
-                flow,
-            },
+                    RawSlugModel::Inclination => SlugModel::inclination(),
+                };
+                if let SlugModel::Inclination {
+                    wavelength_min,
+                    wavelength_max,
+                    inclination_min,
+                    inclination_max,
+                    phase,
+                } = &mut model
+                {
+                    set(wavelength_min, k.slug_wavelength_min);
+                    set(wavelength_max, k.slug_wavelength_max);
+                    *inclination_min = k.inclination_min;
+                    *inclination_max = k.inclination_max;
+                    set(phase, k.slug_phase);
+                }
+                let mut contents = Contents::slug(model);
+                if let Contents::Slug {
+                    liquid_density,
+                    gas_density,
+                    flow: slug_flow,
+                    ..
+                } = &mut contents
+                {
+                    set(liquid_density, k.liquid_density);
+                    set(gas_density, k.gas_density);
+                    *slug_flow = flow;
+                }
+                contents
+            }
         }
+    }
+}
+
+/// Sets `field` to `value` when the case gives it, keeping the default otherwise.
+fn set<T>(field: &mut T, value: Option<T>) {
+    if let Some(v) = value {
+        *field = v;
     }
 }
 
@@ -2635,34 +2105,27 @@ impl RawCase {
 
         let r = raw.riser;
         let damping = c.damping(&r);
-        let riser = Riser {
-            length: c.number("riser.length", r.length),
-            mesh: c.mesh(r.elements, r.sections),
-            outer_diameter: c.number("riser.outer_diameter", r.outer_diameter),
-            inner_diameter: c.number("riser.inner_diameter", r.inner_diameter),
-            mass_per_length: c.number("riser.mass_per_length", r.mass_per_length),
-            axial_stiffness: c.number("riser.axial_stiffness", r.axial_stiffness),
-            bending_stiffness: c.number("riser.bending_stiffness", r.bending_stiffness),
-            poisson_ratio: r.poisson_ratio.unwrap_or(defaults::POISSON_RATIO),
-            damping,
-            drag_coefficient: r.drag_coefficient.unwrap_or(defaults::DRAG_COEFFICIENT),
-            added_mass_coefficient: r
-                .added_mass_coefficient
-                .unwrap_or(defaults::ADDED_MASS_COEFFICIENT),
-        };
+        let mut riser = Riser::new(
+            c.number("riser.length", r.length),
+            c.mesh(r.elements, r.sections),
+            c.number("riser.outer_diameter", r.outer_diameter),
+            c.number("riser.inner_diameter", r.inner_diameter),
+            c.number("riser.mass_per_length", r.mass_per_length),
+            c.number("riser.axial_stiffness", r.axial_stiffness),
+            c.number("riser.bending_stiffness", r.bending_stiffness),
+        );
+        riser.damping = damping;
+        set(&mut riser.poisson_ratio, r.poisson_ratio);
+        set(&mut riser.drag_coefficient, r.drag_coefficient);
+        set(&mut riser.added_mass_coefficient, r.added_mass_coefficient);
         let e = raw.ends;
-        let ends = Ends {
-            bottom: c.point("ends.bottom", e.bottom),
-            top: c.point("ends.top", e.top),
-            bottom_motion: c.motion("ends.bottom_motion", e.bottom_motion),
-            top_motion: c.motion("ends.top_motion", e.top_motion),
-            vessel: e.vessel.map(|v| c.vessel(v)),
-        };
-        let sea = Sea {
-            density: raw.sea.density.unwrap_or(defaults::SEA_DENSITY),
-            gravity: raw.sea.gravity.unwrap_or(defaults::GRAVITY),
-            depth: raw.sea.depth.unwrap_or(-ends.bottom.y),
-        };
+        let mut ends = Ends::new(c.point("ends.bottom", e.bottom), c.point("ends.top", e.top));
+        ends.bottom_motion = c.motion("ends.bottom_motion", e.bottom_motion);
+        ends.top_motion = c.motion("ends.top_motion", e.top_motion);
+        ends.vessel = e.vessel.map(|v| c.vessel(v));
+        let mut sea = Sea::new(raw.sea.depth.unwrap_or(-ends.bottom.y));
+        set(&mut sea.density, raw.sea.density);
+        set(&mut sea.gravity, raw.sea.gravity);
         let waves = raw.waves.map(|w| c.waves(w));
         let current = raw.current.map(|cur| Current {
             profile: c
@@ -2671,18 +2134,13 @@ impl RawCase {
                 .map(|Numbers([y, u])| (y, u))
                 .collect(),
         });
-        let seabed = raw.seabed.map(|b| Seabed {
-            depth: b.depth.unwrap_or(sea.depth),
-            normal_stiffness: b
-                .normal_stiffness
-                .unwrap_or(defaults::SEABED_NORMAL_STIFFNESS),
-            normal_damping: b.normal_damping.unwrap_or(defaults::SEABED_NORMAL_DAMPING),
-            friction_coefficient: b
-                .friction_coefficient
-                .unwrap_or(defaults::SEABED_FRICTION_COEFFICIENT),
-            friction_velocity: b
-                .friction_velocity
-                .unwrap_or(defaults::SEABED_FRICTION_VELOCITY),
+        let seabed = raw.seabed.map(|b| {
+            let mut seabed = Seabed::new(b.depth.unwrap_or(sea.depth));
+            set(&mut seabed.normal_stiffness, b.normal_stiffness);
+            set(&mut seabed.normal_damping, b.normal_damping);
+            set(&mut seabed.friction_coefficient, b.friction_coefficient);
+            set(&mut seabed.friction_velocity, b.friction_velocity);
+            seabed
         });
         let contents = c.contents(raw.contents);
         let s = raw.simulation;
@@ -2720,49 +2178,55 @@ impl RawCase {
         if kind != rk4 {
             foreign("courant", s.courant, &[rk4]);
         }
-        let integrator = match kind {
-            RawIntegrator::GeneralizedAlpha => Integrator::GeneralizedAlpha {
-                time_step: s.time_step,
-                spectral_radius: s.spectral_radius.unwrap_or(defaults::SPECTRAL_RADIUS),
-                newton_tolerance: s.newton_tolerance.unwrap_or(defaults::NEWTON_TOLERANCE),
-                newton_iterations: s.newton_iterations.unwrap_or(defaults::NEWTON_ITERATIONS),
-            },
-            RawIntegrator::Rk4 => Integrator::Rk4 {
-                time_step: s.time_step,
-                courant: s.courant.unwrap_or(defaults::COURANT),
-            },
-            RawIntegrator::DormandPrince => {
-                foreign("time_step", s.time_step, &[ga, rk4]);
-                Integrator::DormandPrince {
-                    rtol: s.rtol.unwrap_or(defaults::RTOL),
-                    atol: s.atol.unwrap_or(defaults::ATOL),
-                    max_step: s.max_step.unwrap_or(defaults::MAX_STEP),
-                }
+        if kind == dp {
+            foreign("time_step", s.time_step, &[ga, rk4]);
+        }
+        let mut integrator = match kind {
+            RawIntegrator::GeneralizedAlpha => Integrator::default(),
+            RawIntegrator::Rk4 => Integrator::rk4(),
+            RawIntegrator::DormandPrince => Integrator::dormand_prince(),
+        };
+        match &mut integrator {
+            Integrator::GeneralizedAlpha {
+                time_step,
+                spectral_radius,
+                newton_tolerance,
+                newton_iterations,
+            } => {
+                *time_step = s.time_step;
+                set(spectral_radius, s.spectral_radius);
+                set(newton_tolerance, s.newton_tolerance);
+                set(newton_iterations, s.newton_iterations);
             }
-        };
-        let simulation = Simulation {
-            duration: c.number("simulation.duration", s.duration),
-            output_interval: c.number("simulation.output_interval", s.output_interval),
-            integrator,
-            start: match s.start.unwrap_or(RawStart::Static) {
-                RawStart::Static => Start::Static,
-                RawStart::Catenary => Start::Catenary,
-            },
-        };
+            Integrator::Rk4 { time_step, courant } => {
+                *time_step = s.time_step;
+                set(courant, s.courant);
+            }
+            Integrator::DormandPrince {
+                rtol,
+                atol,
+                max_step,
+            } => {
+                set(rtol, s.rtol);
+                set(atol, s.atol);
+                set(max_step, s.max_step);
+            }
+        }
+        let mut simulation = Simulation::new(
+            c.number("simulation.duration", s.duration),
+            c.number("simulation.output_interval", s.output_interval),
+        );
+        simulation.integrator = integrator;
+        set(&mut simulation.start, s.start);
 
         let fatigue = raw.fatigue.map(|f| c.fatigue(f));
-        let case = Case {
-            name: raw.name.unwrap_or_else(|| defaults::NAME.to_string()),
-            riser,
-            ends,
-            sea,
-            waves,
-            current,
-            seabed,
-            contents,
-            simulation,
-            fatigue,
-        };
+        let mut case = Case::new(riser, ends, sea, simulation);
+        set(&mut case.name, raw.name);
+        case.waves = waves;
+        case.current = current;
+        case.seabed = seabed;
+        case.contents = contents;
+        case.fatigue = fatigue;
         let is_given = |key: &str| given.iter().any(|g| g == key);
         if let Err(invalid) = case.validate() {
             for p in invalid {
@@ -2795,6 +2259,7 @@ impl RawCase {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use riserdyn::schema::{base_key, KEYS};
 
     fn load(text: &str, overrides: &[&str]) -> Result<LoadedCase, CaseError> {
         let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
@@ -2962,10 +2427,107 @@ output_interval = 0.1
         assert!((frequency - 1.17).abs() < 0.005, "{frequency}");
     }
 
+    /// The comment above each key of `cases/default.toml` (a key written `leaf = …` or
+    /// `# leaf = …`, under the section of the last `[section]` or `# [section]` line).
+    /// Keys documented together (`bottom`, `top`) share the comment above the first.
+    /// Lines indented past `# ` are examples; an example's `[[section]]` takes the
+    /// comment above it, for the keys of the section to share.
+    fn documented_comments(text: &str) -> HashMap<String, String> {
+        let is_name = |s: &str| {
+            !s.is_empty()
+                && s.chars()
+                    .all(|c| c.is_ascii_lowercase() || "_.".contains(c))
+        };
+        let header = |s: &str| {
+            let s = s.trim();
+            let name = s.trim_start_matches('[').trim_end_matches(']');
+            (s.starts_with('[') && is_name(name)).then(|| name.to_string())
+        };
+        let mut out = HashMap::new();
+        let (mut section, mut block, mut last) = (String::new(), String::new(), String::new());
+        for line in text.lines() {
+            let body = line.strip_prefix("# ").unwrap_or(line);
+            if line.starts_with("#  ") || line == "#" {
+                if let Some(example) = header(body) {
+                    out.entry(example).or_insert_with(|| block.clone());
+                }
+                continue;
+            }
+            if let Some(name) = header(body) {
+                section = name;
+                block.clear();
+                continue;
+            }
+            let (leaf, value) = body.split_once(" = ").unwrap_or(("", ""));
+            let is_key = is_name(leaf)
+                && !leaf.contains('.')
+                && (value.starts_with('[') || toml::from_str::<toml::Table>(body).is_ok());
+            if is_key {
+                if !block.trim().is_empty() {
+                    last = std::mem::take(&mut block);
+                }
+                let key = if section.is_empty() {
+                    leaf.to_string()
+                } else {
+                    format!("{section}.{leaf}")
+                };
+                out.entry(key).or_insert_with(|| last.clone());
+            } else if line.starts_with('#') {
+                block.push(' ');
+                block.push_str(body);
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn default_case_documents_every_default_of_the_schema() {
+        use riserdyn::schema::{DefaultValue, Literal};
+        let comments = documented_comments(default_case_text());
+        let mut wrong = Vec::new();
+        for key in KEYS.iter().filter(|k| !k.is_section()) {
+            // The bottom motion takes the keys of the top motion, documented once.
+            let documented = key.key.replace("ends.bottom_motion", "ends.top_motion");
+            let in_array = parent_of(key.key);
+            let Some(comment) = comments.get(&documented).or_else(|| comments.get(in_array)) else {
+                wrong.push(format!("{}: no comment", key.key));
+                continue;
+            };
+            let comment = comment.to_lowercase();
+            let says = |form: &str| {
+                comment.match_indices(form).any(|(i, _)| {
+                    let before = comment[..i].chars().next_back();
+                    let after = comment[i + form.len()..].chars().next();
+                    comment[..i].contains("default")
+                        && !before.is_some_and(|c| c.is_ascii_digit() || c == '.')
+                        && !after.is_some_and(|c| c.is_ascii_digit())
+                })
+            };
+            let documented = match key.default {
+                DefaultValue::Required => comment.contains("required"),
+                DefaultValue::Value(Literal::Number(v)) => {
+                    says(&format!("{v}")) || says(&format!("{v:e}"))
+                }
+                DefaultValue::Value(literal) => says(&literal.to_string()),
+                DefaultValue::Absent | DefaultValue::Derived(_) => {
+                    comment.contains("default") || comment.contains("optional")
+                }
+            };
+            if !documented {
+                wrong.push(format!("{} ({}): {comment}", key.key, key.default));
+            }
+        }
+        assert!(
+            wrong.is_empty(),
+            "cases/default.toml does not state these keys' defaults as the schema has them:\n{}",
+            wrong.join("\n")
+        );
+    }
+
     #[test]
     fn default_case_documents_every_key() {
         let text = default_case_text();
-        for (key, _) in KEYS {
+        for key in KEYS.iter().map(|k| k.key) {
             let leaf = &key[key.rfind('.').map_or(0, |i| i + 1)..];
             let is_table = expectation(key).starts_with("a table");
             let is_array_of_tables = expectation(key).starts_with("an array of [[");
@@ -3196,11 +2758,153 @@ output_interval = 0.1
 
     #[test]
     fn every_key_of_contents_has_its_models() {
-        for (key, _) in KEYS {
+        for key in KEYS.iter().map(|k| k.key) {
             if let Some(leaf) = key.strip_prefix("contents.") {
                 assert!(ContentsOwner::of(leaf).is_some(), "{key} has no owner");
             }
         }
+    }
+
+    /// The case files of the schema's tests: `MINIMAL` with every optional section,
+    /// and overrides that choose each alternative (only required keys and selectors).
+    fn schema_variants() -> Vec<(String, Vec<&'static str>)> {
+        let all = format!(
+            "{MINIMAL}\n[ends.bottom_motion]\namplitude = [0, 1]\nperiod = 5\n\
+             [ends.top_motion]\namplitude = [0, 1]\nperiod = 5\n[current]\n\
+             profile = [[0, 1]]\n[seabed]\n[waves]\nheight = 1\nperiod = 8\n"
+        );
+        let still_pins = format!("{MINIMAL}\n[waves]\nheight = 1\nperiod = 8\n");
+        let mut variants: Vec<(String, Vec<&str>)> = vec![(all.clone(), vec![])];
+        let overrides: [&[&str]; 9] = [
+            &["simulation.integrator=rk4"],
+            &["simulation.integrator=dormand-prince"],
+            &["contents.model=steady", "contents.density=700"],
+            &["contents.model=slug", "contents.slug_wavelength=7.8"],
+            &["contents.model=slug", "contents.slug_model=inclination"],
+            &["riser.damping=material", "riser.axial_damping=2e6"],
+            &[
+                "waves.kind=jonswap",
+                "waves.significant_height=2",
+                "waves.peak_period=8",
+            ],
+            &["fatigue.curve=\"D-air\""],
+            &[
+                "fatigue.curve=\"user\"",
+                "fatigue.segments=[[12, 3], [16, 5]]",
+                "fatigue.knees=[1e6]",
+            ],
+        ];
+        variants.extend(overrides.iter().map(|o| (all.clone(), o.to_vec())));
+        variants.push((
+            still_pins,
+            vec![
+                "ends.vessel.reference=[1190, 0]",
+                "ends.vessel.raos=[[5, 0, 0, 0, 0, 0, 0], [50, 1, 0, 1, 0, 0, 0]]",
+            ],
+        ));
+        variants
+    }
+
+    /// The value at a dotted key of a resolved case.
+    fn resolved_at<'v>(
+        resolved: &'v serde_json::Value,
+        key: &str,
+    ) -> Option<&'v serde_json::Value> {
+        key.split('.').try_fold(resolved, |v, leaf| v.get(leaf))
+    }
+
+    #[test]
+    fn a_case_file_that_leaves_a_key_out_gets_the_schemas_default() {
+        use riserdyn::schema::{DefaultValue, Literal};
+        let mut checked = std::collections::HashSet::new();
+        for (text, overrides) in schema_variants() {
+            let loaded = load(&text, &overrides).unwrap();
+            let mut given = Vec::new();
+            let document: toml::Table = toml::from_str(&text).unwrap();
+            json_keys("", &serde_json::to_value(document).unwrap(), &mut given);
+            given.extend(
+                overrides
+                    .iter()
+                    .map(|o| o[..o.find('=').unwrap()].to_string()),
+            );
+            for key in KEYS {
+                let DefaultValue::Value(literal) = key.default else {
+                    continue;
+                };
+                if given.iter().any(|g| g == key.key) {
+                    continue;
+                }
+                let Some(value) = resolved_at(&loaded.resolved, key.key) else {
+                    continue;
+                };
+                let equal = match literal {
+                    Literal::Number(v) => value.as_f64() == Some(v),
+                    Literal::Integer(n) => value.as_u64() == Some(n),
+                    Literal::Bool(b) => value.as_bool() == Some(b),
+                    Literal::Text(s) => value.as_str() == Some(s),
+                };
+                assert!(
+                    equal,
+                    "{}: the loader gives {value}, the schema {literal}",
+                    key.key
+                );
+                checked.insert(key.key);
+            }
+        }
+        for key in KEYS {
+            if matches!(key.default, DefaultValue::Value(_)) {
+                assert!(checked.contains(key.key), "{} was never checked", key.key);
+            }
+        }
+    }
+
+    #[test]
+    fn a_case_built_in_code_equals_the_case_file_of_its_required_keys() {
+        use riserdyn::post::fatigue::SnCurve;
+        let riser = Riser::new(
+            1400.0,
+            Mesh::Uniform { elements: 80 },
+            0.396,
+            0.305,
+            165.0,
+            5e8,
+            1.208e5,
+        );
+        let ends = Ends::new(Vec2::new(0.0, -555.0), Vec2::new(1200.0, -5.0));
+        let mut case = Case::new(riser, ends, Sea::new(555.0), Simulation::new(400.0, 0.1));
+        case.name = "test".to_string();
+        assert!(case.validate().is_ok());
+        assert_eq!(load(MINIMAL, &[]).unwrap().case, case);
+
+        let text = format!(
+            "{MINIMAL}\n[ends.top_motion]\namplitude = [2, 1]\nperiod = 10\n[seabed]\n\
+             [waves]\nkind = \"jonswap\"\nsignificant_height = 4\npeak_period = 9\n\
+             [contents]\nmodel = \"slug\"\nslug_model = \"inclination\"\n\
+             [fatigue]\ncurve = \"D-seawater-cp\"\n"
+        );
+        case.ends.top_motion = Some(HarmonicMotion::new(Vec2::new(2.0, 1.0), 10.0));
+        case.seabed = Some(Seabed::new(555.0));
+        case.waves = Some(Waves::irregular(WaveSpectrum::jonswap(4.0, 9.0)));
+        case.contents = Contents::slug(SlugModel::inclination());
+        case.fatigue = Some(Fatigue::new(SnCurve::dnv("D-seawater-cp").unwrap()));
+        assert!(case.validate().is_ok());
+        assert_eq!(load(&text, &[]).unwrap().case, case);
+
+        for (integrator, built) in [
+            ("rk4", Integrator::rk4()),
+            ("dormand-prince", Integrator::dormand_prince()),
+        ] {
+            let loaded = load(MINIMAL, &[&format!("simulation.integrator={integrator}")]);
+            assert_eq!(loaded.unwrap().case.simulation.integrator, built);
+        }
+        let loaded = load(MINIMAL, &["contents.model=steady", "contents.density=700"]);
+        assert_eq!(
+            loaded.unwrap().case.contents,
+            Contents::Steady {
+                density: 700.0,
+                flow: Flow::default()
+            }
+        );
     }
 
     #[test]
@@ -3287,16 +2991,16 @@ output_interval = 0.1
         let sections = with_sections(&text, None);
         let resolved = serde_json::to_value(RawCase::resolved(&load(&sections, &[]).unwrap().case));
         json_keys("", &resolved.unwrap(), &mut keys);
-        let schema: Vec<&str> = KEYS.iter().map(|(k, _)| *k).collect();
+        let schema: Vec<&str> = KEYS.iter().map(|k| k.key).collect();
         for key in &keys {
             assert!(
-                schema.contains(&schema_key(key).as_str()),
+                schema.contains(&base_key(key).as_str()),
                 "{key} is not in KEYS"
             );
         }
         for key in schema {
             assert!(
-                keys.iter().any(|k| schema_key(k) == key),
+                keys.iter().any(|k| base_key(k) == key),
                 "{key} of KEYS is not a field"
             );
         }

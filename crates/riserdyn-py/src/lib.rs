@@ -670,6 +670,41 @@ fn rainflow_cycles(series: Vec<f64>) -> Vec<(f64, f64, f64)> {
         .collect()
 }
 
+/// The case file's keys, from the library's schema (`riserdyn keys` prints the same):
+/// a list of dicts, one per dotted key, with `key`, `expects` (what it expects, with
+/// the unit), `default` (the value a case gets when the key is left out, or None),
+/// `required` (it must be given where its section or choice applies), `derived` (how a
+/// default that follows from other keys is found, or None), `section` (a table), and
+/// `range` ((low, high, low_open, why), the physical range of a number, or None).
+#[pyfunction]
+fn keys(py: Python<'_>) -> PyResult<Vec<Py<PyDict>>> {
+    use riserdyn::schema::{DefaultValue, Literal, KEYS};
+    KEYS.iter()
+        .map(|k| {
+            let d = PyDict::new(py);
+            d.set_item("key", k.key)?;
+            d.set_item("expects", k.expects)?;
+            let default = match k.default {
+                DefaultValue::Value(Literal::Number(v)) => v.into_pyobject(py)?.into_any(),
+                DefaultValue::Value(Literal::Integer(n)) => n.into_pyobject(py)?.into_any(),
+                DefaultValue::Value(Literal::Bool(b)) => b.into_pyobject(py)?.to_owned().into_any(),
+                DefaultValue::Value(Literal::Text(t)) => t.into_pyobject(py)?.into_any(),
+                _ => py.None().into_bound(py),
+            };
+            d.set_item("default", default)?;
+            d.set_item("required", k.default == DefaultValue::Required)?;
+            let derived = match k.default {
+                DefaultValue::Derived(how) => Some(how),
+                _ => None,
+            };
+            d.set_item("derived", derived)?;
+            d.set_item("section", k.is_section())?;
+            d.set_item("range", k.range().map(|r| (r.lo, r.hi, r.lo_open, r.why)))?;
+            Ok(d.unbind())
+        })
+        .collect()
+}
+
 /// The native module `riserdyn._riserdyn`.
 #[pymodule]
 fn _riserdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -681,6 +716,7 @@ fn _riserdyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(merge_study, m)?)?;
     m.add_function(wrap_pyfunction!(study_cases, m)?)?;
     m.add_function(wrap_pyfunction!(rainflow_cycles, m)?)?;
+    m.add_function(wrap_pyfunction!(keys, m)?)?;
     m.add("CaseError", m.py().get_type::<CaseError>())?;
     m.add("SimulationError", m.py().get_type::<SimulationError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

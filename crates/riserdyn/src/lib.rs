@@ -24,6 +24,7 @@ pub mod modes;
 pub mod output;
 pub mod plausibility;
 pub mod post;
+pub mod schema;
 pub mod simulation;
 pub mod statics;
 pub mod stiffness;

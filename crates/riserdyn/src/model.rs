@@ -7,6 +7,7 @@
 use crate::loads::damping::{
     damping_coefficient, equivalent_damping_ratio, material_damping_coefficient,
 };
+use crate::schema::{defaults, range_of, MAX_ELEMENTS};
 use crate::vec2::Vec2;
 
 /// The riser: geometry and material (paper Table 1).
@@ -259,9 +260,12 @@ pub struct Vessel {
 }
 
 /// The pins a vessel carries.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum CarriedPins {
     /// The upper pin (the hang-off).
+    #[default]
     Top,
     /// The lower pin.
     Bottom,
@@ -325,9 +329,12 @@ pub struct Sea {
 }
 
 /// Which linear wave theory gives the water kinematics.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum WaveTheory {
     /// Deep-water Airy theory, the paper's eq. 13, dispersion L = g T² / (2π).
+    #[default]
     Deep,
     /// Finite-depth Airy theory, dispersion ω² = g k tanh(k d).
     Finite,
@@ -355,6 +362,8 @@ pub struct Waves {
 /// instantaneous surface η (docs/model.md, "Free surface"). Above η there is no water
 /// and no kinematics, whichever the method.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Stretching {
     /// Wheeler (1970): the kinematics at y are the linear ones at
     /// y' = d (y − η) / (d + η), d the water depth, which maps the water column
@@ -427,9 +436,12 @@ pub enum WaveSpectrum {
 }
 
 /// How a spectrum becomes components.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Discretisation {
     /// Bands of equal energy, each component at its band's mean frequency.
+    #[default]
     EqualEnergy,
     /// Bands of equal width, each component at a random frequency in its band.
     Random,
@@ -622,6 +634,8 @@ pub enum SlugModel {
 
 /// The phase of slug model 2's density wave, whose wave number k varies along the riser.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum SlugPhase {
     /// The paper's: k_j s − k_j U_m t on element j, with its own k_j and the arc length s
     /// from the lower pin (eq. 26 with eq. 28's L_s per element). The phase jumps by
@@ -727,13 +741,16 @@ pub enum Integrator {
 }
 
 /// The configuration a run starts from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Start {
     /// The elastic catenary through the pins (the paper's start): close to equilibrium,
     /// not at it, so a start-up transient follows.
     Catenary,
     /// The static equilibrium of the discrete model (Newton–Raphson from the catenary):
     /// no transient in still water.
+    #[default]
     Static,
 }
 
@@ -793,7 +810,313 @@ pub struct Fatigue {
     pub section_modulus: Option<f64>,
 }
 
+// ---------------------------------------------------------------------------------------
+// Constructors: the required values in, every optional key at its default
+// ([`crate::schema::defaults`], the defaults of a case file that leaves the keys out).
+// Change a default afterwards by its field: `Riser { drag_coefficient: 1.2, ..r }`.
+// ---------------------------------------------------------------------------------------
+
+impl Riser {
+    /// A riser of `length` (m) divided as `mesh`, with outer and inner diameters (m),
+    /// mass per length (kg/m), EA (N) and EJ (N m²); Poisson's ratio, damping, C_d and
+    /// C_a at their defaults.
+    pub fn new(
+        length: f64,
+        mesh: Mesh,
+        outer_diameter: f64,
+        inner_diameter: f64,
+        mass_per_length: f64,
+        axial_stiffness: f64,
+        bending_stiffness: f64,
+    ) -> Self {
+        Self {
+            length,
+            mesh,
+            outer_diameter,
+            inner_diameter,
+            mass_per_length,
+            axial_stiffness,
+            bending_stiffness,
+            poisson_ratio: defaults::POISSON_RATIO,
+            damping: AxialDamping::default(),
+            drag_coefficient: defaults::DRAG_COEFFICIENT,
+            added_mass_coefficient: defaults::ADDED_MASS_COEFFICIENT,
+        }
+    }
+}
+
+impl Default for AxialDamping {
+    /// The paper's element ratio ξ = 0.2 (eq. 20).
+    fn default() -> Self {
+        AxialDamping::ElementRatio {
+            damping_ratio: defaults::DAMPING_RATIO,
+        }
+    }
+}
+
+impl HarmonicMotion {
+    /// A motion of `amplitude` [ax, ay] (m) and `period` (s), phase 0, built up over one
+    /// period.
+    pub fn new(amplitude: Vec2, period: f64) -> Self {
+        Self {
+            amplitude,
+            period,
+            phase: defaults::MOTION_PHASE,
+            ramp: period,
+        }
+    }
+}
+
+impl Ends {
+    /// Still pins at `bottom` and `top` [x, y] (m).
+    pub fn new(bottom: Vec2, top: Vec2) -> Self {
+        Self {
+            bottom,
+            top,
+            bottom_motion: None,
+            top_motion: None,
+            vessel: None,
+        }
+    }
+}
+
+impl Vessel {
+    /// A vessel with its reference point at `reference` [x, y] (m) moved by `motion`,
+    /// carrying the top pin, no mean offset.
+    pub fn new(reference: Vec2, motion: VesselMotion) -> Self {
+        Self {
+            reference,
+            offset: defaults::VESSEL_OFFSET,
+            carries: CarriedPins::default(),
+            motion,
+        }
+    }
+}
+
+impl Sea {
+    /// Sea water of the paper's density under standard gravity, `depth` deep (m).
+    pub fn new(depth: f64) -> Self {
+        Self {
+            density: defaults::SEA_DENSITY,
+            gravity: defaults::GRAVITY,
+            depth,
+        }
+    }
+}
+
+impl Waves {
+    /// A regular wave of `height` (m, crest to trough) and `period` (s), phase 0, deep
+    /// water, no ramp, Wheeler stretching.
+    pub fn regular(height: f64, period: f64) -> Self {
+        Self::of(WaveKind::Regular {
+            height,
+            period,
+            phase: defaults::WAVE_PHASE,
+        })
+    }
+
+    /// An irregular sea of `spectrum` with the default components
+    /// ([`IrregularSea::new`]), deep water, no ramp, Wheeler stretching.
+    pub fn irregular(spectrum: WaveSpectrum) -> Self {
+        Self::of(WaveKind::Irregular(IrregularSea::new(spectrum)))
+    }
+
+    fn of(kind: WaveKind) -> Self {
+        Self {
+            kind,
+            theory: WaveTheory::default(),
+            ramp: defaults::WAVE_RAMP,
+            elevation_x: None,
+            stretching: Stretching::default(),
+        }
+    }
+}
+
+impl WaveSpectrum {
+    /// JONSWAP of `significant_height` (m) and `peak_period` (s) with the peak
+    /// enhancement of DNV-RP-C205 eq. 3.5.5.5
+    /// ([`crate::environment::spectrum::default_gamma`]).
+    pub fn jonswap(significant_height: f64, peak_period: f64) -> Self {
+        WaveSpectrum::Jonswap {
+            significant_height,
+            peak_period,
+            gamma: crate::environment::spectrum::default_gamma(significant_height, peak_period),
+        }
+    }
+}
+
+impl IrregularSea {
+    /// `spectrum` as 200 equal-energy components of seed 1, over [0.5, 3] / T_p for a
+    /// JONSWAP or Pierson-Moskowitz spectrum and the table's own frequencies for a table
+    /// (from 1e-6 Hz at least). Components given as such have no range (NaN).
+    pub fn new(spectrum: WaveSpectrum) -> Self {
+        let frequency_range = match &spectrum {
+            WaveSpectrum::Table(points) => (
+                points.first().map_or(f64::NAN, |p| p.0).max(1e-6),
+                points.last().map_or(f64::NAN, |p| p.0),
+            ),
+            WaveSpectrum::Jonswap { peak_period, .. }
+            | WaveSpectrum::PiersonMoskowitz { peak_period, .. } => {
+                let (lo, hi) = defaults::WAVE_FREQUENCY_RANGE;
+                (lo / peak_period, hi / peak_period)
+            }
+            WaveSpectrum::Components(_) => (f64::NAN, f64::NAN),
+        };
+        Self {
+            spectrum,
+            components: defaults::WAVE_COMPONENTS,
+            frequency_range,
+            discretisation: Discretisation::default(),
+            seed: defaults::WAVE_SEED,
+        }
+    }
+}
+
+impl Seabed {
+    /// A flat seabed `depth` below the mean water level (m) with OrcaFlex's normal
+    /// stiffness, no normal damping and Coulomb friction 0.5.
+    pub fn new(depth: f64) -> Self {
+        Self {
+            depth,
+            normal_stiffness: defaults::SEABED_NORMAL_STIFFNESS,
+            normal_damping: defaults::SEABED_NORMAL_DAMPING,
+            friction_coefficient: defaults::SEABED_FRICTION_COEFFICIENT,
+            friction_velocity: defaults::SEABED_FRICTION_VELOCITY,
+        }
+    }
+}
+
+impl Default for Flow {
+    /// The paper's flow (section 4): 6 m/s, 1e6 Pa over the external pressure at the
+    /// lower pin, commercial steel's roughness; the contents move with the pipe, no
+    /// Coriolis force.
+    fn default() -> Self {
+        Self {
+            velocity: defaults::FLOW_VELOCITY,
+            inlet_overpressure: defaults::INLET_OVERPRESSURE,
+            roughness: defaults::ROUGHNESS,
+            in_inertia: defaults::IN_INERTIA,
+            coriolis: defaults::CORIOLIS,
+        }
+    }
+}
+
+impl Contents {
+    /// The paper's slug flow (900 and 500 kg/m³ in the default flow) with the wavelength
+    /// set by `model`.
+    pub fn slug(model: SlugModel) -> Self {
+        Contents::Slug {
+            liquid_density: defaults::LIQUID_DENSITY,
+            gas_density: defaults::GAS_DENSITY,
+            model,
+            flow: Flow::default(),
+        }
+    }
+}
+
+impl SlugModel {
+    /// Model 2 with the default wavelengths (2.44 to 10.5 m) over the inclinations of
+    /// the initial shape, the paper's phase.
+    pub fn inclination() -> Self {
+        SlugModel::Inclination {
+            wavelength_min: defaults::SLUG_WAVELENGTH_MIN,
+            wavelength_max: defaults::SLUG_WAVELENGTH_MAX,
+            inclination_min: None,
+            inclination_max: None,
+            phase: SlugPhase::default(),
+        }
+    }
+}
+
+impl Default for Integrator {
+    /// Generalised-α at the step that follows the forcing.
+    fn default() -> Self {
+        Integrator::GeneralizedAlpha {
+            time_step: None,
+            spectral_radius: defaults::SPECTRAL_RADIUS,
+            newton_tolerance: defaults::NEWTON_TOLERANCE,
+            newton_iterations: defaults::NEWTON_ITERATIONS,
+        }
+    }
+}
+
+impl Integrator {
+    /// RK4 at 0.9 of its stability limit.
+    pub fn rk4() -> Self {
+        Integrator::Rk4 {
+            time_step: None,
+            courant: defaults::COURANT,
+        }
+    }
+
+    /// Dormand-Prince at rtol = atol = 1e-6, steps up to 0.05 s.
+    pub fn dormand_prince() -> Self {
+        Integrator::DormandPrince {
+            rtol: defaults::RTOL,
+            atol: defaults::ATOL,
+            max_step: defaults::MAX_STEP,
+        }
+    }
+}
+
+impl Simulation {
+    /// `duration` (s) of results every `output_interval` (s) from the static
+    /// equilibrium, by the default integrator.
+    pub fn new(duration: f64, output_interval: f64) -> Self {
+        Self {
+            duration,
+            output_interval,
+            integrator: Integrator::default(),
+            start: Start::default(),
+        }
+    }
+}
+
+impl Case {
+    /// A case named "case" of `riser` between `ends` in `sea`, run as `simulation`: calm
+    /// water, no current, seabed, contents or fatigue. The paper's T2, built in code:
+    ///
+    /// ```
+    /// use riserdyn::model::*;
+    /// use riserdyn::Vec2;
+    /// let riser = Riser::new(1400.0, Mesh::Uniform { elements: 80 }, 0.396, 0.305, 165.0, 5e8, 1.208e5);
+    /// let ends = Ends::new(Vec2::new(0.0, -555.0), Vec2::new(1200.0, -5.0));
+    /// let mut case = Case::new(riser, ends, Sea::new(555.0), Simulation::new(400.0, 0.1));
+    /// case.waves = Some(Waves::regular(6.0, 10.0));
+    /// case.contents = Contents::slug(SlugModel::Constant { wavelength: 5.12 });
+    /// case.validate().expect("a valid case");
+    /// assert_eq!(case.riser.drag_coefficient, 1.0); // the default, as in a case file
+    /// ```
+    pub fn new(riser: Riser, ends: Ends, sea: Sea, simulation: Simulation) -> Self {
+        Self {
+            name: defaults::NAME.to_string(),
+            riser,
+            ends,
+            sea,
+            waves: None,
+            current: None,
+            seabed: None,
+            contents: Contents::None,
+            simulation,
+            fatigue: None,
+        }
+    }
+}
+
 impl Fatigue {
+    /// Fatigue on `curve` with SCF and DFF 1, every sample counted, the section from the
+    /// riser's diameters.
+    pub fn new(curve: crate::post::fatigue::SnCurve) -> Self {
+        Self {
+            curve,
+            scf: defaults::FATIGUE_SCF,
+            dff: defaults::FATIGUE_DFF,
+            start_time: defaults::FATIGUE_START_TIME,
+            steel_area: None,
+            section_modulus: None,
+        }
+    }
+
     /// The settings of the damage computation for `riser`'s section.
     pub fn settings(&self, riser: &Riser) -> crate::post::fatigue::FatigueSettings {
         crate::post::fatigue::FatigueSettings {
@@ -821,236 +1144,6 @@ pub struct InvalidParameter {
     pub expected: String,
 }
 
-/// The physical range of a key: what no riser, sea or flow goes beyond.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Range {
-    /// Dotted key (sections' keys as `riser.sections.length`).
-    pub key: &'static str,
-    /// Lower bound.
-    pub lo: f64,
-    /// Whether the lower bound itself is excluded.
-    pub lo_open: bool,
-    /// Upper bound (included).
-    pub hi: f64,
-    /// Why, in a few words.
-    pub why: &'static str,
-}
-
-const fn open(key: &'static str, hi: f64, why: &'static str) -> Range {
-    Range {
-        key,
-        lo: 0.0,
-        lo_open: true,
-        hi,
-        why,
-    }
-}
-
-const fn closed(key: &'static str, lo: f64, hi: f64, why: &'static str) -> Range {
-    Range {
-        key,
-        lo,
-        lo_open: false,
-        hi,
-        why,
-    }
-}
-
-/// The ranges of the case's numeric keys, SI. Beyond them lies no riser (the longest,
-/// stiffest, heaviest pipes with a wide margin), no sea on Earth and no flow in a pipe;
-/// values beyond are typing errors, and the model would fail on them (a stiffness of
-/// 1e308 N overflows the tangent, a wave of 1000 m is not a sea).
-pub const RANGES: &[Range] = &[
-    open(
-        "riser.length",
-        20_000.0,
-        "20 km, longer than any riser or mooring line",
-    ),
-    open(
-        "riser.sections.length",
-        20_000.0,
-        "20 km, longer than any riser",
-    ),
-    open(
-        "riser.outer_diameter",
-        5.0,
-        "5 m, wider than any riser pipe",
-    ),
-    open(
-        "riser.mass_per_length",
-        50_000.0,
-        "50 t/m, heavier than any pipe",
-    ),
-    open(
-        "riser.axial_stiffness",
-        1e12,
-        "1e12 N, ten times a 2 m steel pipe's",
-    ),
-    closed(
-        "riser.bending_stiffness",
-        0.0,
-        1e11,
-        "1e11 N m^2, ten times a 2 m steel pipe's",
-    ),
-    closed(
-        "riser.damping_ratio",
-        0.0,
-        10.0,
-        "a damping ratio of 10 is overdamped many times",
-    ),
-    closed(
-        "riser.axial_damping",
-        0.0,
-        1e12,
-        "1e12 N s, as stiff as the pipe itself",
-    ),
-    closed(
-        "riser.rayleigh_stiffness",
-        0.0,
-        10.0,
-        "10 s, overdamping every mode",
-    ),
-    closed(
-        "riser.drag_coefficient",
-        0.0,
-        10.0,
-        "drag coefficients of cylinders stay below 2",
-    ),
-    closed(
-        "riser.added_mass_coefficient",
-        0.0,
-        10.0,
-        "added-mass coefficients of cylinders stay near 1",
-    ),
-    closed(
-        "ends.coordinate",
-        -100_000.0,
-        100_000.0,
-        "100 km from the origin",
-    ),
-    closed(
-        "motion.amplitude",
-        -100.0,
-        100.0,
-        "100 m, more than any vessel moves",
-    ),
-    open("motion.period", 10_000.0, "10,000 s"),
-    open("sea.density", 2_000.0, "sea water is 1,000-1,050 kg/m^3"),
-    open("sea.gravity", 30.0, "9.78-9.83 m/s^2 on Earth"),
-    open("sea.depth", 12_000.0, "the deepest sea is 11 km"),
-    closed("waves.height", 0.0, 50.0, "50 m, above any wave recorded"),
-    open("waves.period", 50.0, "50 s, longer than any swell"),
-    open(
-        "waves.significant_height",
-        30.0,
-        "30 m, above any sea state recorded",
-    ),
-    open("waves.peak_period", 50.0, "50 s, longer than any swell"),
-    open(
-        "waves.gamma",
-        32.0,
-        "JONSWAP's normalisation 1 − 0.287 ln γ is positive only below 32",
-    ),
-    closed(
-        "waves.components",
-        1.0,
-        100_000.0,
-        "100,000 components, far beyond what any spectrum needs",
-    ),
-    open(
-        "waves.frequency",
-        10.0,
-        "10 Hz, beyond gravity waves (0.1 s, 1.6 cm long)",
-    ),
-    closed(
-        "waves.amplitude",
-        0.0,
-        25.0,
-        "25 m, half the highest wave recorded",
-    ),
-    closed(
-        "vessel.offset",
-        -5_000.0,
-        5_000.0,
-        "5 km, farther than any vessel drifts on its moorings",
-    ),
-    closed(
-        "vessel.rao",
-        0.0,
-        100.0,
-        "100 m/m or deg/m, far above any vessel's response",
-    ),
-    closed(
-        "vessel.pitch",
-        -60.0,
-        60.0,
-        "60 deg, a vessel capsized long before",
-    ),
-    closed(
-        "current.speed",
-        -10.0,
-        10.0,
-        "10 m/s, faster than any ocean current",
-    ),
-    open("seabed.depth", 12_000.0, "the deepest sea is 11 km"),
-    closed(
-        "seabed.normal_stiffness",
-        0.0,
-        1e10,
-        "1e10 N/m^3, stiffer than rock under a pipe",
-    ),
-    closed(
-        "seabed.normal_damping",
-        0.0,
-        1e9,
-        "1e9 N s/m^3, stopping any motion at once",
-    ),
-    closed(
-        "seabed.friction_coefficient",
-        0.0,
-        5.0,
-        "soil friction coefficients stay below 1.5",
-    ),
-    open("seabed.friction_velocity", 10.0, "10 m/s"),
-    open(
-        "contents.density",
-        5_000.0,
-        "5,000 kg/m^3, denser than any drilling mud",
-    ),
-    open(
-        "contents.liquid_density",
-        5_000.0,
-        "5,000 kg/m^3, denser than any drilling mud",
-    ),
-    closed(
-        "contents.gas_density",
-        0.1,
-        1_000.0,
-        "gas in a riser is at least 0.7 kg/m^3 (natural gas at 1 bar); as it tends to 0 the \
-         flow velocity G/rho in the gas grows without bound",
-    ),
-    closed(
-        "contents.velocity",
-        0.0,
-        100.0,
-        "100 m/s, faster than any pipe flow",
-    ),
-    closed(
-        "contents.inlet_overpressure",
-        -1e8,
-        2e9,
-        "-1,000 bar to 20,000 bar",
-    ),
-    closed(
-        "contents.roughness",
-        0.0,
-        0.1,
-        "10 cm, rougher than any pipe bore",
-    ),
-    open("contents.slug_wavelength", 20_000.0, "20 km"),
-    open("contents.slug_wavelength_min", 20_000.0, "20 km"),
-];
-
 /// A number as people write it: `20000`, `0.05`, `1e12`, `1e-9` (exponent form from
 /// 1e6 up and below 1e-4, where the plain form runs to hundreds of digits).
 pub fn format_number(v: f64) -> String {
@@ -1060,16 +1153,6 @@ pub fn format_number(v: f64) -> String {
     } else {
         v.to_string()
     }
-}
-
-/// The most elements a mesh may have: a 20 km riser in 0.2 m elements, ten times any
-/// converged mesh of the paper's riser; memory and time grow in proportion (statics
-/// of 100,000 elements takes about 10 s).
-pub const MAX_ELEMENTS: usize = 100_000;
-
-/// The range of `key` in [`RANGES`].
-pub fn range_of(key: &str) -> Option<&'static Range> {
-    RANGES.iter().find(|r| r.key == key)
 }
 
 struct Checker {
@@ -1093,7 +1176,7 @@ impl Checker {
     }
 
     /// Requires `lo < value ≤ hi` (`lo_open`) or `lo ≤ value ≤ hi`: the physical range
-    /// of the key, beyond which no riser goes ([`RANGES`]).
+    /// of the key, beyond which no riser goes ([`crate::schema::RANGES`]).
     fn within(&mut self, key: &str, value: f64, unit: &str) {
         self.within_as(key, key, value, unit);
     }

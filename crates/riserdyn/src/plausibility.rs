@@ -2,7 +2,7 @@
 //! below the sea floor, a wave no sea can carry), and what is allowed but worth a
 //! warning (a breaking wave, a pin below the sea floor, a coarse implicit step).
 //! Single keys are held to their physical ranges by [`Case::validate`] and
-//! [`crate::model::RANGES`].
+//! [`crate::schema::RANGES`].
 
 use crate::environment::waves::finite_depth_wavenumber;
 use crate::model::{

@@ -23,12 +23,12 @@ from typing import Any, Callable, Dict, Optional
 
 import numpy as np
 
-from ._riserdyn import (Case, CaseError, SimulationError, __version__, merge_study, modes,
-                        rainflow_cycles, statics, study, study_cases)
+from ._riserdyn import (Case, CaseError, SimulationError, __version__, keys, merge_study,
+                        modes, rainflow_cycles, statics, study, study_cases)
 from ._riserdyn import run as _run
 
 __all__ = ["Case", "CaseError", "SimulationError", "Results", "run", "statics", "modes",
-           "study", "merge_study", "study_cases", "rainflow_cycles", "__version__"]
+           "study", "merge_study", "study_cases", "rainflow_cycles", "keys", "__version__"]
 
 
 class Results:
