@@ -2859,6 +2859,37 @@ output_interval = 0.1
     }
 
     #[test]
+    fn every_choice_the_schema_names_is_accepted_and_no_other() {
+        let base = &schema_variants()[0].0;
+        let refused = |key: &str, value: &str| match load(base, &[&format!("{key}={value}")]) {
+            Ok(_) => false,
+            Err(e) => e
+                .problems()
+                .iter()
+                .any(|p| p.key == key && p.message.starts_with("unknown value")),
+        };
+        let mut choices = 0;
+        for key in KEYS {
+            let Some(list) = key.expects.strip_prefix("one of ") else {
+                continue;
+            };
+            // "one of \"a\", \"b\" (model = \"slug\")": the names before the condition.
+            let list = list.split(" (").next().unwrap_or(list);
+            let names: Vec<&str> = list.split('"').skip(1).step_by(2).collect();
+            for name in &names {
+                assert!(
+                    !refused(key.key, &format!("\"{name}\"")),
+                    "{} = {name}",
+                    key.key
+                );
+                choices += 1;
+            }
+            assert!(refused(key.key, "\"no-such-choice\""), "{}", key.key);
+        }
+        assert!(choices >= 25, "{choices}");
+    }
+
+    #[test]
     fn a_case_built_in_code_equals_the_case_file_of_its_required_keys() {
         use riserdyn::post::fatigue::SnCurve;
         let riser = Riser::new(

@@ -614,7 +614,7 @@ pub const KEYS: &[Key] = &[
     ),
     key(
         "contents.slug_phase",
-        "\"paper\" or \"integrated\" (slug_model = \"inclination\")",
+        "one of \"paper\", \"integrated\" (slug_model = \"inclination\")",
         Value(Text(defaults::SLUG_PHASE)),
     ),
     key(
