@@ -77,6 +77,7 @@ def test_the_default_case_s_last_top_tension(tmp_path):
     last = float((out / "timeseries.csv").read_text().splitlines()[-1].split(",")[1])
     r = riserdyn.run(riserdyn.Case.default())
     assert r.timeseries["top_tension_effective"][-1] == last
+    assert r.fatigue is None and len(r.extremes["moment_max"]) == 80
     df = pytest.importorskip("pandas") and r.dataframe()
     assert df.index.name == "time" and df["top_tension_effective"].iloc[-1] == last
 
@@ -235,3 +236,19 @@ output_interval = 0.1
             assert value == k["default"], key
             compared += 1
     assert compared >= 15, compared
+
+
+def test_extremes_and_fatigue_equal_the_command_s_tables(tmp_path):
+    sets = SHORT + ["fatigue.curve=\"D-seawater-cp\"", "fatigue.start_time=10"]
+    out = cli_run(tmp_path, sets)
+    case = riserdyn.Case.default()
+    case.update({"simulation.duration": 40.0, "fatigue.curve": "D-seawater-cp",
+                 "fatigue.start_time": 10.0})
+    r = riserdyn.run(case)
+    for name, table in (("extremes.csv", r.extremes), ("fatigue.csv", r.fatigue)):
+        csv = np.genfromtxt(out / name, delimiter=",", names=True)
+        assert list(csv.dtype.names) == list(table), name
+        for column in csv.dtype.names:
+            assert np.array_equal(csv[column], table[column]), (name, column)
+    assert r.extremes["tension_effective_max"].shape == (80,)
+    assert r.fatigue["damage_max"].max() > 0

@@ -14,13 +14,16 @@ use pyo3::exceptions::{PyKeyboardInterrupt, PyOSError, PyRuntimeError, PyValueEr
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use riserdyn::output::{RecordError, Recorder, Sample};
+use riserdyn::post::collect::Tee;
+use riserdyn::post::extremes::ExtremesRecorder;
+use riserdyn::post::fatigue::{FatigueRecorder, FatigueResult};
 use riserdyn::simulation::SimulationError as RunError;
 use riserdyn::Simulation;
 use riserdyn_io::case::{
     default_case_text, load_case_str, resolved_case_toml, CaseError as LoadError, LoadedCase,
     Location,
 };
-use riserdyn_io::results::{csv, netcdf, ResultsLayout};
+use riserdyn_io::results::{csv, extremes, fatigue, netcdf, ResultsLayout};
 use riserdyn_study::execute::{self, ExecuteError, Finished};
 use riserdyn_study::shards::Shard;
 use riserdyn_study::study::{StudyOutcome, StudyProgress};
@@ -314,8 +317,18 @@ fn run(
         checked: Instant::now(),
         raised: None,
     };
-    let outcome = py.detach(|| sim.run_until(&mut collect, &stop));
-    let results = results_dict(py, &layout, &collect, &sim, &outcome)?;
+    let mut recorder = Tee(
+        Tee(&mut collect, ExtremesRecorder::new(sim.system().elements())),
+        riserdyn_study::run::fatigue_recorder(&sim),
+    );
+    let outcome = py.detach(|| sim.run_until(&mut recorder, &stop));
+    let Tee(Tee(_, extremes), fatigue) = recorder;
+    let fatigue = fatigue.map(FatigueRecorder::finish);
+    let tables = Tables {
+        extremes: &extremes,
+        fatigue: fatigue.as_ref(),
+    };
+    let results = results_dict(py, &layout, &collect, &sim, &outcome, tables)?;
     match (outcome, collect.raised) {
         (Ok(_), _) => Ok(results.unbind()),
         (Err(_), Some(raised)) => {
@@ -335,18 +348,60 @@ fn run(
     }
 }
 
+/// What a run's recorders found along the riser besides the samples.
+struct Tables<'r> {
+    extremes: &'r ExtremesRecorder,
+    fatigue: Option<&'r FatigueResult>,
+}
+
+/// A per-element table as a dict of column → array, the columns of its CSV file
+/// (`element` as integers).
+fn element_table<'py>(
+    py: Python<'py>,
+    columns: &[&str],
+    values: Vec<Vec<f64>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let elements = values.first().map_or(0, Vec::len);
+    d.set_item(
+        columns[0],
+        (0..elements as u64).collect::<Vec<_>>().into_pyarray(py),
+    )?;
+    for (name, column) in columns[1..].iter().zip(values) {
+        d.set_item(*name, column.into_pyarray(py))?;
+    }
+    Ok(d)
+}
+
 /// The results of a run as a dict: `timeseries` (column → array), `timeseries_units`,
 /// `fields` (name → 2-D array, time × node or element), `field_attributes` (name →
-/// (dimension, units, long name)), `arc_length_node`, `arc_length_element`, `case_name`,
-/// `status`, `end_time` and the integrator's counters.
+/// (dimension, units, long name)), `arc_length_node`, `arc_length_element`, `extremes`
+/// and `fatigue` (column → array, the columns of extremes.csv and fatigue.csv; fatigue
+/// None without `[fatigue]`), `case_name`, `status`, `end_time` and the integrator's
+/// counters.
 fn results_dict<'py>(
     py: Python<'py>,
     layout: &ResultsLayout,
     collect: &Collect<'_>,
     sim: &Simulation,
     outcome: &Result<riserdyn::simulation::RunReport, riserdyn::simulation::RunFailure>,
+    tables: Tables<'_>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
+    let arc = layout.arc_length_element();
+    d.set_item(
+        "extremes",
+        element_table(
+            py,
+            &extremes::COLUMNS,
+            extremes::columns(tables.extremes, &arc),
+        )?,
+    )?;
+    let fatigue = tables
+        .fatigue
+        .map(|f| element_table(py, &fatigue::COLUMNS, fatigue::columns(f, &arc)))
+        .transpose()?;
+    d.set_item("fatigue", fatigue)?;
     let series = PyDict::new(py);
     let units = PyDict::new(py);
     for (k, (name, unit)) in csv::COLUMNS.iter().zip(csv::UNITS).enumerate() {

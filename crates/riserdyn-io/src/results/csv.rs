@@ -35,6 +35,24 @@ pub const COLUMNS: [&str; 10] = [
 /// `timeseries_columns`).
 pub const UNITS: [&str; 10] = ["s", "N", "N", "N", "N", "N", "N", "N", "N", "m"];
 
+/// A table of one row per element: the header `columns` (the first `element`), then
+/// for element j its index and the j-th value of each of `values` (one per column after
+/// the first, each as long as the elements), numbers as [`format_f64`] writes them.
+pub fn element_table(columns: &[&str], values: &[Vec<f64>]) -> String {
+    debug_assert_eq!(columns.len(), values.len() + 1);
+    let mut text = columns.join(",") + "\n";
+    let rows = values.first().map_or(0, Vec::len);
+    for j in 0..rows {
+        text += &j.to_string();
+        for column in values {
+            text.push(',');
+            format_f64(&mut text, column[j]);
+        }
+        text.push('\n');
+    }
+    text
+}
+
 /// Appends `x` in the shortest form that parses back to the same `f64`: plain decimal
 /// (as `{}` prints it) for 0 and 1e-5 <= |x| < 1e16, exponent form (as `{:e}`, e.g.
 /// `1.5e-7`) outside that range, where `{}` would print long runs of zeros. Non-finite

@@ -5,7 +5,7 @@
 
 use riserdyn::post::extremes::ExtremesRecorder;
 
-use super::csv::format_f64;
+use super::csv::element_table;
 
 /// File name of the extremes table in a results directory.
 pub const FILE_NAME: &str = "extremes.csv";
@@ -28,20 +28,21 @@ pub const COLUMNS: [&str; 14] = [
     "moment_min_time",
 ];
 
+/// The table's columns after `element`, one value per element: the element midpoints'
+/// arc lengths `arc_length_element` (m), then for the effective tension, the wall
+/// tension and the moment their max, its time, min and its time.
+pub fn columns(x: &ExtremesRecorder, arc_length_element: &[f64]) -> Vec<Vec<f64>> {
+    let mut out = vec![arc_length_element.to_vec()];
+    for quantity in [&x.tension_effective, &x.tension_wall, &x.moment] {
+        out.push(quantity.iter().map(|e| e.max).collect());
+        out.push(quantity.iter().map(|e| e.time_of_max).collect());
+        out.push(quantity.iter().map(|e| e.min).collect());
+        out.push(quantity.iter().map(|e| e.time_of_min).collect());
+    }
+    out
+}
+
 /// The table's text, with the element midpoints' arc lengths `arc_length_element` (m).
 pub fn table(x: &ExtremesRecorder, arc_length_element: &[f64]) -> String {
-    let mut text = COLUMNS.join(",") + "\n";
-    for (j, s) in arc_length_element.iter().enumerate() {
-        text += &j.to_string();
-        text.push(',');
-        format_f64(&mut text, *s);
-        for e in [&x.tension_effective[j], &x.tension_wall[j], &x.moment[j]] {
-            for v in [e.max, e.time_of_max, e.min, e.time_of_min] {
-                text.push(',');
-                format_f64(&mut text, v);
-            }
-        }
-        text.push('\n');
-    }
-    text
+    element_table(&COLUMNS, &columns(x, arc_length_element))
 }

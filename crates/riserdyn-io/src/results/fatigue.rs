@@ -8,7 +8,7 @@
 
 use riserdyn::post::fatigue::FatigueResult;
 
-use super::csv::format_f64;
+use super::csv::element_table;
 
 /// File name of the fatigue table in a results directory.
 pub const FILE_NAME: &str = "fatigue.csv";
@@ -23,24 +23,20 @@ pub const COLUMNS: [&str; 6] = [
     "life_years",
 ];
 
+/// The table's columns after `element`, one value per element: the midpoints' arc
+/// lengths `arc_length_element` (m), the damage at either fibre, the larger, the life.
+pub fn columns(result: &FatigueResult, arc_length_element: &[f64]) -> Vec<Vec<f64>> {
+    vec![
+        arc_length_element.to_vec(),
+        result.damage.iter().map(|d| d[0]).collect(),
+        result.damage.iter().map(|d| d[1]).collect(),
+        result.damage_max(),
+        result.life_years(),
+    ]
+}
+
 /// The table's text for `result`, with the element midpoints' arc lengths
 /// `arc_length_element` (m).
 pub fn table(result: &FatigueResult, arc_length_element: &[f64]) -> String {
-    let mut text = COLUMNS.join(",") + "\n";
-    let (max, life) = (result.damage_max(), result.life_years());
-    for (j, ((d, s), (m, l))) in result
-        .damage
-        .iter()
-        .zip(arc_length_element)
-        .zip(max.iter().zip(&life))
-        .enumerate()
-    {
-        text += &j.to_string();
-        for v in [*s, d[0], d[1], *m, *l] {
-            text.push(',');
-            format_f64(&mut text, v);
-        }
-        text.push('\n');
-    }
-    text
+    element_table(&COLUMNS, &columns(result, arc_length_element))
 }

@@ -41,6 +41,10 @@ class Results:
       `element`), coordinates (`arc_length_node`, `arc_length_element`) and `units`
       and `long_name` attributes of fields.nc (needs xarray).
     - `dataframe()`: the time series as a pandas DataFrame indexed by time (needs pandas).
+    - `extremes`: column name -> 1-D array per element, the columns of extremes.csv (the
+      largest and smallest effective and wall tension, N, and moment, N m, with their
+      times, s); `fatigue`: the same of fatigue.csv (damage at either fibre, the
+      larger, the life in years) when the case has `[fatigue]`, else None.
     - `status` ("completed", "interrupted", "failed"), `end_time` (s), `steps`,
       `force_evaluations`, `newton_iterations`, `factorizations`, `warnings` (dicts of
       `kind`, the `key` it concerns and `message`).
@@ -50,6 +54,8 @@ class Results:
         self._raw = raw
         self.timeseries: Dict[str, np.ndarray] = raw["timeseries"]
         self.timeseries_units: Dict[str, str] = raw["timeseries_units"]
+        self.extremes: Dict[str, np.ndarray] = raw["extremes"]
+        self.fatigue: Optional[Dict[str, np.ndarray]] = raw["fatigue"]
         for key in ("status", "error", "end_time", "steps", "rejected_steps",
                     "force_evaluations", "newton_iterations", "factorizations",
                     "warnings", "case_name"):

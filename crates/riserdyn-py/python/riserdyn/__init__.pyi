@@ -38,6 +38,8 @@ class Case:
 class Results:
     timeseries: Dict[str, np.ndarray]
     timeseries_units: Dict[str, str]
+    extremes: Dict[str, np.ndarray]
+    fatigue: Optional[Dict[str, np.ndarray]]
     status: str
     error: Optional[str]
     end_time: float
