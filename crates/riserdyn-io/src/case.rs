@@ -2859,6 +2859,26 @@ output_interval = 0.1
     }
 
     #[test]
+    fn each_wave_key_of_a_kind_says_which_kinds_it_applies_to() {
+        for key in KEYS {
+            let Some(leaf) = key.key.strip_prefix("waves.") else {
+                continue;
+            };
+            if let Some(owners) = wave_key_owners(leaf) {
+                let names: Vec<String> =
+                    owners.iter().map(|o| format!("\"{}\"", o.name())).collect();
+                let condition = format!("(kind = {})", names.join(" or "));
+                assert!(
+                    key.expects.ends_with(&condition),
+                    "{}: {} does not end with {condition}",
+                    key.key,
+                    key.expects
+                );
+            }
+        }
+    }
+
+    #[test]
     fn every_choice_the_schema_names_is_accepted_and_no_other() {
         let base = &schema_variants()[0].0;
         let refused = |key: &str, value: &str| match load(base, &[&format!("{key}={value}")]) {

@@ -396,12 +396,13 @@ pub const KEYS: &[Key] = &[
     key(
         "ends.vessel.raos",
         "an array of rows [period (s), surge (m/m), surge lag (deg), heave (m/m), heave lag \
-         (deg), pitch (deg/m), pitch lag (deg)]",
+         (deg), pitch (deg/m), pitch lag (deg)] (or ends.vessel.motion_file instead)",
         Required,
     ),
     key(
         "ends.vessel.motion_file",
-        "a CSV file name (relative to the case file) with columns time, x, y[, pitch]",
+        "a CSV file name (relative to the case file) with columns time, x, y[, pitch] (or \
+         ends.vessel.raos instead)",
         Required,
     ),
     key(
@@ -436,62 +437,62 @@ pub const KEYS: &[Key] = &[
     ),
     key(
         "waves.height",
-        "a number ≥ 0, crest to trough (m)",
+        "a number ≥ 0, crest to trough (m) (kind = \"regular\")",
         Required,
     ),
     key(
         "waves.period",
-        "a number > 0 (s)",
+        "a number > 0 (s) (kind = \"regular\")",
         Required,
     ),
     key(
         "waves.phase",
-        "a finite number (rad)",
+        "a finite number (rad) (kind = \"regular\")",
         Value(Number(defaults::WAVE_PHASE)),
     ),
     key(
         "waves.significant_height",
-        "a number > 0, H_s = 4 √m0 (m)",
+        "a number > 0, H_s = 4 √m0 (m) (kind = \"jonswap\" or \"pierson-moskowitz\")",
         Required,
     ),
     key(
         "waves.peak_period",
-        "a number > 0 (s)",
+        "a number > 0 (s) (kind = \"jonswap\" or \"pierson-moskowitz\")",
         Required,
     ),
     key(
         "waves.gamma",
-        "a number in [1, 7], the JONSWAP peak enhancement factor (-)",
+        "a number in [1, 7], the JONSWAP peak enhancement factor (-) (kind = \"jonswap\")",
         Derived("from Tp / sqrt(Hs) as DNV-RP-C205 3.5.5.5"),
     ),
     key(
         "waves.components",
-        "an integer ≥ 1, the number of components of the spectrum",
+        "an integer ≥ 1, the number of components of the spectrum (kind = \"jonswap\" or \"pierson-moskowitz\" or \"spectrum\")",
         Value(Integer(defaults::WAVE_COMPONENTS as u64)),
     ),
     key(
         "waves.frequency_range",
-        "a range [f_lo, f_hi] (Hz), 0 < f_lo < f_hi",
+        "a range [f_lo, f_hi] (Hz), 0 < f_lo < f_hi (kind = \"jonswap\" or \"pierson-moskowitz\" or \"spectrum\")",
         Derived("[0.5, 3] / waves.peak_period; a spectrum table's own range"),
     ),
     key(
         "waves.discretisation",
-        "one of \"equal-energy\", \"random\"",
+        "one of \"equal-energy\", \"random\" (kind = \"jonswap\" or \"pierson-moskowitz\" or \"spectrum\")",
         Value(Text(defaults::WAVE_DISCRETISATION)),
     ),
     key(
         "waves.seed",
-        "a non-negative integer, the seed of the random phases",
+        "a non-negative integer, the seed of the random phases (kind = \"jonswap\" or \"pierson-moskowitz\" or \"spectrum\")",
         Value(Integer(defaults::WAVE_SEED)),
     ),
     key(
         "waves.spectrum_table",
-        "an array of [f (Hz), S (m²/Hz)] pairs, f increasing",
+        "an array of [f (Hz), S (m²/Hz)] pairs, f increasing (kind = \"spectrum\")",
         Required,
     ),
     key(
         "waves.component_table",
-        "an array of [amplitude (m), period (s), phase (rad)] triples",
+        "an array of [amplitude (m), period (s), phase (rad)] triples (kind = \"components\")",
         Required,
     ),
     key(
