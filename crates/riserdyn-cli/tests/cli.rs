@@ -646,48 +646,62 @@ fn a_run_with_fatigue_writes_its_table_and_worst_point() {
 
 #[test]
 fn extremes_csv_holds_the_time_series_extremes_and_their_times() {
-    let dir = tempfile::tempdir().unwrap();
-    let o = riserdyn(
-        dir.path(),
-        &[
+    for start in [None, Some(20.0)] {
+        let dir = tempfile::tempdir().unwrap();
+        let mut args = vec![
             "run",
             "--out",
             "r",
             "--quiet",
             "--set",
             "simulation.duration=40",
-        ],
-    );
-    assert!(o.status.success(), "{}", stderr(&o));
-    let read = |name: &str| -> Vec<Vec<f64>> {
-        std::fs::read_to_string(dir.path().join("r").join(name))
-            .unwrap()
-            .lines()
-            .skip(1)
-            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-            .collect()
-    };
-    let (series, extremes) = (read("timeseries.csv"), read("extremes.csv"));
-    assert_eq!(extremes.len(), 80);
-    // The top and bottom elements' effective and wall tensions are columns 1-4 of the
-    // time series: their first maximum and minimum, with the time, are in the table.
-    for (column, row, offset) in [(1, 79, 2), (2, 0, 2), (3, 79, 6), (4, 0, 6)] {
-        let first = |better: fn(f64, f64) -> bool| {
-            series.iter().fold((f64::NAN, f64::NAN), |(v, t), r| {
-                if v.is_nan() || better(r[column], v) {
-                    (r[column], r[0])
-                } else {
-                    (v, t)
-                }
-            })
+        ];
+        let start_key = start.map(|t| format!("extremes.start_time={t}"));
+        if let Some(k) = &start_key {
+            args.extend(["--set", k.as_str()]);
+        }
+        let o = riserdyn(dir.path(), &args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let read = |name: &str| -> Vec<Vec<f64>> {
+            std::fs::read_to_string(dir.path().join("r").join(name))
+                .unwrap()
+                .lines()
+                .skip(1)
+                .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+                .collect()
         };
-        let (max, t_max) = first(|a, b| a > b);
-        let (min, t_min) = first(|a, b| a < b);
-        let e = &extremes[row];
-        assert_eq!(
-            (e[offset], e[offset + 1], e[offset + 2], e[offset + 3]),
-            (max, t_max, min, t_min),
-            "column {column}"
-        );
+        let (series, extremes) = (read("timeseries.csv"), read("extremes.csv"));
+        assert_eq!(extremes.len(), 80);
+        // The samples counted: from extremes.start_time on.
+        let from = start.unwrap_or(0.0);
+        let counted: Vec<&Vec<f64>> = series.iter().filter(|r| r[0] >= from).collect();
+        assert!(counted.len() < series.len() || start.is_none());
+        // The top and bottom elements' effective and wall tensions are columns 1-4 of
+        // the time series: their first maximum and minimum, with the time, are in the
+        // table.
+        for (column, row, offset) in [(1, 79, 2), (2, 0, 2), (3, 79, 6), (4, 0, 6)] {
+            let first = |better: fn(f64, f64) -> bool| {
+                counted.iter().fold((f64::NAN, f64::NAN), |(v, t), r| {
+                    if v.is_nan() || better(r[column], v) {
+                        (r[column], r[0])
+                    } else {
+                        (v, t)
+                    }
+                })
+            };
+            let (max, t_max) = first(|a, b| a > b);
+            let (min, t_min) = first(|a, b| a < b);
+            let e = &extremes[row];
+            assert_eq!(
+                (e[offset], e[offset + 1], e[offset + 2], e[offset + 3]),
+                (max, t_max, min, t_min),
+                "column {column}, start {start:?}"
+            );
+        }
     }
+    // A start at or after the end is refused with its key.
+    let dir = tempfile::tempdir().unwrap();
+    let o = riserdyn(dir.path(), &["check", "--set", "extremes.start_time=400"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("extremes.start_time"), "{}", stderr(&o));
 }

@@ -26,10 +26,10 @@ use std::sync::Arc;
 
 use miette::{LabeledSpan, NamedSource, SourceSpan};
 use riserdyn::model::{
-    AxialDamping, CarriedPins, Case, Contents, Current, Discretisation, Ends, Fatigue, Flow,
-    HarmonicMotion, Integrator, Mesh, MotionSample, Rao, Riser, Sea, Seabed, Section, Simulation,
-    SlugModel, SlugPhase, Start, Stretching, Vessel, VesselMotion, WaveComponent, WaveKind,
-    WaveSpectrum, WaveTheory, Waves,
+    AxialDamping, CarriedPins, Case, Contents, Current, Discretisation, Ends, Extremes, Fatigue,
+    Flow, HarmonicMotion, Integrator, Mesh, MotionSample, Rao, Riser, Sea, Seabed, Section,
+    Simulation, SlugModel, SlugPhase, Start, Stretching, Vessel, VesselMotion, WaveComponent,
+    WaveKind, WaveSpectrum, WaveTheory, Waves,
 };
 use riserdyn::schema::{allowed_keys, expectation, parent_of};
 use riserdyn::Vec2;
@@ -654,7 +654,16 @@ pub(crate) struct RawCase {
     #[serde(default)]
     simulation: RawSimulation,
     #[serde(skip_serializing_if = "Option::is_none")]
+    extremes: Option<RawExtremes>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     fatigue: Option<RawFatigue>,
+}
+
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawExtremes {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    start_time: Option<f64>,
 }
 
 #[derive(Debug, Default, Deserialize, Serialize)]
@@ -1625,6 +1634,9 @@ impl RawCase {
             }),
             contents: RawContents::resolved(&case.contents),
             simulation,
+            extremes: case.extremes.as_ref().map(|x| RawExtremes {
+                start_time: Some(x.start_time),
+            }),
             fatigue: case.fatigue.as_ref().map(RawFatigue::resolved),
         }
     }
@@ -2227,6 +2239,9 @@ impl RawCase {
         case.seabed = seabed;
         case.contents = contents;
         case.fatigue = fatigue;
+        case.extremes = raw.extremes.map(|x| Extremes {
+            start_time: x.start_time.unwrap_or(defaults::EXTREMES_START_TIME),
+        });
         let is_given = |key: &str| given.iter().any(|g| g == key);
         if let Err(invalid) = case.validate() {
             for p in invalid {
@@ -2408,6 +2423,7 @@ output_interval = 0.1
                 start: Start::Static,
             },
             fatigue: None,
+            extremes: None,
         };
         let case = &loaded.case;
         assert_eq!(case.name, expected.name);
@@ -2771,7 +2787,7 @@ output_interval = 0.1
         let all = format!(
             "{MINIMAL}\n[ends.bottom_motion]\namplitude = [0, 1]\nperiod = 5\n\
              [ends.top_motion]\namplitude = [0, 1]\nperiod = 5\n[current]\n\
-             profile = [[0, 1]]\n[seabed]\n[waves]\nheight = 1\nperiod = 8\n"
+             profile = [[0, 1]]\n[seabed]\n[extremes]\n[waves]\nheight = 1\nperiod = 8\n"
         );
         let still_pins = format!("{MINIMAL}\n[waves]\nheight = 1\nperiod = 8\n");
         let mut variants: Vec<(String, Vec<&str>)> = vec![(all.clone(), vec![])];
@@ -2963,7 +2979,7 @@ output_interval = 0.1
         let text = format!(
             "{MINIMAL}\n[ends.bottom_motion]\namplitude = [0, 1]\nperiod = 5\n\
              [ends.top_motion]\namplitude = [0, 1]\nperiod = 5\n[current]\n\
-             profile = [[0, 1]]\n[seabed]\n[waves]\nheight = 1\nperiod = 8\n"
+             profile = [[0, 1]]\n[seabed]\n[extremes]\n[waves]\nheight = 1\nperiod = 8\n"
         );
         let mut keys = Vec::new();
         for integrator in ["generalized-alpha", "rk4", "dormand-prince"] {

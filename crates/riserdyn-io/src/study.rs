@@ -5,7 +5,7 @@
 //! title = "..."
 //! base = "default"            # the embedded default case, or a case file relative to this file
 //! set = ["riser.poisson_ratio=0"]   # overrides for every case, before its own
-//! start_up = 100.0            # s: statistics and spectra use t >= start_up
+//! start_up = 100.0            # s: statistics, spectra and extremes use t >= start_up
 //! snapshots = [0.0, 400.0]    # s: configurations reported
 //! modes = 20                  # natural modes per case (0: no modal analysis)
 //! fields = true               # each case writes fields.nc (false: time series only)
@@ -658,6 +658,14 @@ pub fn load_study_str(
         // The case is named by the study: "<study> <case>" in its results.
         loaded.case.name = format!("{} {}", raw.name, name);
         loaded.resolved["name"] = serde_json::Value::String(loaded.case.name.clone());
+        // Its extremes count from the study's start-up, as its statistics do, unless
+        // it says otherwise.
+        if loaded.case.extremes.is_none() && raw.start_up < loaded.case.simulation.duration {
+            loaded.case.extremes = Some(riserdyn::model::Extremes {
+                start_time: raw.start_up,
+            });
+            loaded.resolved["extremes"] = serde_json::json!({ "start_time": raw.start_up });
+        }
         cases.push(StudyCase {
             name,
             description,
@@ -762,6 +770,9 @@ hours_per_year = [2191.5, 2191.5]
                     c.name
                 );
                 assert_eq!(case.simulation.duration, 400.0);
+                // The extremes count from the study's start-up, as its statistics.
+                assert_eq!(case.extremes_start_time(), s.start_up, "{}", c.name);
+                assert_eq!(c.loaded.resolved["extremes"]["start_time"], s.start_up);
                 let paper = *name != "paper-corrected";
                 assert_eq!(
                     case.riser.poisson_ratio,

@@ -261,7 +261,9 @@ fn prepare(b: &Baseline, extra: &[String]) -> Prepared {
             let mut again = load_case_str(default_case_text(), "default case", &sc.overrides)
                 .unwrap_or_else(|e| panic!("case {name} of study paper: {e}"))
                 .case;
+            // The study names its cases and counts their extremes from its start-up.
             again.name.clone_from(&sc.loaded.case.name);
+            again.extremes.clone_from(&sc.loaded.case.extremes);
             assert!(
                 again == sc.loaded.case,
                 "case {name} of study paper is no longer the default case with its overrides \

@@ -318,7 +318,10 @@ fn run(
         raised: None,
     };
     let mut recorder = Tee(
-        Tee(&mut collect, ExtremesRecorder::new(sim.system().elements())),
+        Tee(
+            &mut collect,
+            ExtremesRecorder::new(sim.system().elements(), loaded.case.extremes_start_time()),
+        ),
         riserdyn_study::run::fatigue_recorder(&sim),
     );
     let outcome = py.detach(|| sim.run_until(&mut recorder, &stop));

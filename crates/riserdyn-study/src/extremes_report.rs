@@ -84,10 +84,10 @@ pub fn section(outcome: &StudyOutcome) -> Vec<Block> {
     vec![
         Block::Heading(2, "Extremes".into()),
         Block::Para(
-            "Over each whole run, from t = 0: the largest and smallest effective tension of \
-             any element (kN) and the largest bending moment in magnitude at an element \
-             midpoint (kN m), with where and when; every element's in the case's \
-             `extremes.csv`."
+            "Over each run from its extremes.start_time on (the study's start-up unless \
+             the case sets it): the largest and smallest effective tension of any element \
+             (kN) and the largest bending moment in magnitude at an element midpoint \
+             (kN m), with where and when; every element's in the case's `extremes.csv`."
                 .into(),
         ),
         table(
@@ -108,7 +108,7 @@ mod tests {
 
     #[test]
     fn the_largest_of_each_and_where() {
-        let mut x = ExtremesRecorder::new(3);
+        let mut x = ExtremesRecorder::new(3, 0.0);
         for (j, (v, t)) in [(5e3, 1.0), (9e3, 2.0), (7e3, 3.0)].into_iter().enumerate() {
             x.tension_effective[j].update(v, t);
             x.tension_effective[j].update(-v, t + 10.0);

@@ -177,7 +177,7 @@ pub fn run_into(
     side: &mut impl Recorder,
     stop: &AtomicBool,
 ) -> std::io::Result<RunEnd> {
-    let extremes = ExtremesRecorder::new(sim.system().elements());
+    let extremes = ExtremesRecorder::new(sim.system().elements(), sim.case().extremes_start_time());
     let mut recorder = Tee(Tee(Tee(writer, extremes), fatigue_recorder(sim)), side);
     let start = Instant::now();
     let outcome = sim.run_until(&mut recorder, stop);

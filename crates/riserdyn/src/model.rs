@@ -790,6 +790,22 @@ pub struct Case {
     pub simulation: Simulation,
     /// Fatigue damage along the riser (`None`: not computed).
     pub fatigue: Option<Fatigue>,
+    /// What the extremes along the riser count (`None`: every sample, from t = 0).
+    pub extremes: Option<Extremes>,
+}
+
+/// The extremes along the riser (`extremes.csv`, [`crate::post::extremes`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Extremes {
+    /// Samples before this time are not counted, s (in [0, duration)): the start-up.
+    pub start_time: f64,
+}
+
+impl Case {
+    /// The time from which the extremes count samples, s (0 without `[extremes]`).
+    pub fn extremes_start_time(&self) -> f64 {
+        self.extremes.as_ref().map_or(0.0, |e| e.start_time)
+    }
 }
 
 /// What fatigue damage is computed with ([`crate::post::fatigue`]; docs/model.md,
@@ -1099,6 +1115,7 @@ impl Case {
             contents: Contents::None,
             simulation,
             fatigue: None,
+            extremes: None,
         }
     }
 }
@@ -1247,12 +1264,7 @@ impl Checker {
         if let Some(z) = f.section_modulus {
             self.positive("fatigue.section_modulus", z, "m^3");
         }
-        self.finite(
-            "fatigue.start_time",
-            f.start_time,
-            |t| t >= 0.0 && t < duration,
-            &format!("a number ≥ 0 below simulation.duration = {duration} (s)"),
-        );
+        self.start_time("fatigue.start_time", f.start_time, duration);
         let curve = &f.curve;
         for (i, seg) in curve.segments.iter().enumerate() {
             let key = format!("fatigue.segments[{i}]");
@@ -1278,6 +1290,16 @@ impl Checker {
             );
         }
         self.non_negative("fatigue.thickness_exponent", curve.thickness_exponent, "-");
+    }
+
+    /// A time from which samples count: in [0, duration).
+    fn start_time(&mut self, key: &str, t: f64, duration: f64) {
+        self.finite(
+            key,
+            t,
+            |t| t >= 0.0 && t < duration,
+            &format!("a number ≥ 0 below simulation.duration = {duration} (s)"),
+        );
     }
 
     fn flow(&mut self, f: &Flow) {
@@ -1447,6 +1469,13 @@ impl Case {
         };
         if let Some(f) = &self.fatigue {
             c.fatigue(f, self.simulation.duration);
+        }
+        if let Some(x) = &self.extremes {
+            c.start_time(
+                "extremes.start_time",
+                x.start_time,
+                self.simulation.duration,
+            );
         }
         let r = &self.riser;
         c.within("riser.length", r.length, "m");

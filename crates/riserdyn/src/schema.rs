@@ -118,6 +118,8 @@ pub mod defaults {
     pub const START: &str = "static";
     /// `fatigue.start_time`, s: every sample counted.
     pub const FATIGUE_START_TIME: f64 = 0.0;
+    /// `extremes.start_time`, s: every sample counted.
+    pub const EXTREMES_START_TIME: f64 = 0.0;
     /// `fatigue.thickness_exponent` (curve = "user"): no thickness effect.
     pub const THICKNESS_EXPONENT: f64 = 0.0;
 }
@@ -708,6 +710,12 @@ pub const KEYS: &[Key] = &[
         "simulation.start",
         "one of \"static\", \"catenary\"",
         Value(Text(defaults::START)),
+    ),
+    key("extremes", "a table [extremes]", Absent),
+    key(
+        "extremes.start_time",
+        "a number ≥ 0 below simulation.duration: samples before it are not counted (s)",
+        Value(Number(defaults::EXTREMES_START_TIME)),
     ),
     key(
         "fatigue",

@@ -1,7 +1,9 @@
 //! The extremes along the riser over a run: per element the largest and smallest
 //! effective tension, wall tension and bending moment (the mean of its end nodes', as
 //! the fatigue's stresses take it, [`crate::post::fatigue`]), with the output times at
-//! which they occur, kept as samples arrive (a [`Recorder`] of constant memory).
+//! which they occur, kept as samples arrive (a [`Recorder`] of constant memory), over
+//! the samples from a start time on (the case's `extremes.start_time`: the start-up
+//! left out, as OrcaFlex leaves out its build-up stage).
 
 use crate::output::{RecordError, Recorder, Sample};
 
@@ -54,15 +56,19 @@ pub struct ExtremesRecorder {
     pub tension_wall: Vec<Extreme>,
     /// Bending moment at each element's midpoint, N m.
     pub moment: Vec<Extreme>,
+    /// Samples before this time are left out, s.
+    pub start_time: f64,
 }
 
 impl ExtremesRecorder {
-    /// A recorder for a riser of `elements` elements.
-    pub fn new(elements: usize) -> Self {
+    /// A recorder for a riser of `elements` elements, of the samples from `start_time`
+    /// (s) on.
+    pub fn new(elements: usize, start_time: f64) -> Self {
         Self {
             tension_effective: vec![Extreme::default(); elements],
             tension_wall: vec![Extreme::default(); elements],
             moment: vec![Extreme::default(); elements],
+            start_time,
         }
     }
 }
@@ -70,6 +76,9 @@ impl ExtremesRecorder {
 impl Recorder for ExtremesRecorder {
     fn record(&mut self, s: &Sample<'_>) -> Result<(), RecordError> {
         let t = s.time;
+        if t < self.start_time {
+            return Ok(());
+        }
         for (e, &v) in self.tension_effective.iter_mut().zip(s.tension_effective) {
             e.update(v, t);
         }
@@ -103,6 +112,36 @@ mod tests {
         assert_eq!(
             (e.max, e.time_of_max, e.min, e.time_of_min),
             (3.0, 1.0, -2.0, 2.0)
+        );
+    }
+
+    #[test]
+    fn samples_before_the_start_time_are_left_out() {
+        let mut x = ExtremesRecorder::new(1, 2.0);
+        let positions = [crate::Vec2::new(0.0, 0.0); 2];
+        for (t, tension) in [(0.0, 9.0), (1.0, -9.0), (2.0, 1.0), (3.0, 2.0)] {
+            let values = [tension];
+            let moments = [0.0, 0.0];
+            let sample = Sample {
+                time: t,
+                positions: &positions,
+                velocities: &positions,
+                tension_effective: &values,
+                tension_wall: &values,
+                bending_moment: &moments,
+                internal_pressure: &[0.0],
+                contents_density: &[0.0],
+                contents_velocity: &[0.0],
+                bottom_reaction: crate::Vec2::new(0.0, 0.0),
+                top_reaction: crate::Vec2::new(0.0, 0.0),
+                wave_elevation: 0.0,
+            };
+            x.record(&sample).unwrap();
+        }
+        let e = x.tension_effective[0];
+        assert_eq!(
+            (e.max, e.time_of_max, e.min, e.time_of_min),
+            (2.0, 3.0, 1.0, 2.0)
         );
     }
 }

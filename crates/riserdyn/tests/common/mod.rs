@@ -57,6 +57,7 @@ pub fn paper_case() -> Case {
             start: Start::Catenary,
         },
         fatigue: None,
+        extremes: None,
     }
 }
 
