@@ -2895,6 +2895,28 @@ output_interval = 0.1
     }
 
     #[test]
+    fn each_contents_key_of_a_model_says_which_model_it_applies_to() {
+        for key in KEYS {
+            let Some(leaf) = key.key.strip_prefix("contents.") else {
+                continue;
+            };
+            let condition = match ContentsOwner::of(leaf).expect("an owner") {
+                ContentsOwner::Every => continue,
+                ContentsOwner::Steady => "(model = \"steady\")".to_string(),
+                ContentsOwner::Slug => "(model = \"slug\")".to_string(),
+                ContentsOwner::Flowing => "(model = \"steady\" or \"slug\")".to_string(),
+                ContentsOwner::SlugModel(s) => format!("(slug_model = \"{}\")", s.name()),
+            };
+            assert!(
+                key.expects.ends_with(&condition),
+                "{}: {} does not end with {condition}",
+                key.key,
+                key.expects
+            );
+        }
+    }
+
+    #[test]
     fn every_choice_the_schema_names_is_accepted_and_no_other() {
         let base = &schema_variants()[0].0;
         let refused = |key: &str, value: &str| match load(base, &[&format!("{key}={value}")]) {
