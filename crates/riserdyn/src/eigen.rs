@@ -11,11 +11,18 @@
 //! n² or n³ is ever formed, so the modes of a riser of thousands of elements take
 //! seconds and megabytes, where a dense eigensolver takes minutes and gigabytes.
 //!
-//! The eigenvalues are as accurate as the Sturm count: within a few ε‖A‖ of the exact
-//! ones (‖A‖ the largest |eigenvalue|), as a dense solver's. A zero pivot is replaced by
+//! Each eigenvalue is bracketed by bisection to 1e-10 relative, then given by the
+//! Rayleigh quotient of its inverse-iteration vector: within a few ε‖A‖ of the exact one
+//! (‖A‖ the largest |eigenvalue|), as a dense solver's. A zero pivot is replaced by
 //! −ε‖A‖, which moves the count only for an eigenvalue within that of σ.
 
 use crate::banded::BandMatrix;
+
+/// Relative width at which the bisection of an eigenvalue stops: the inverse iteration
+/// from its midpoint then damps the other eigenvectors by at least 1e-10 over their
+/// relative gap a step, and the Rayleigh quotient gives the value to ε‖A‖. Bisecting on
+/// to a few ulps would take 19 more Sturm counts per eigenvalue for the same value.
+const BRACKET: f64 = 1e-10;
 
 /// A real symmetric matrix of order `n` with `b` sub-diagonals (and as many super-),
 /// stored by rows of its lower band.
@@ -166,8 +173,9 @@ impl SymmetricBand {
                 .filter(|&&(_, c)| c > k)
                 .map(|&(s, _)| s)
                 .fold(ceiling, f64::min);
-            // Until the bracket is a few ulps of its ends (or of ε‖A‖ near zero) wide.
-            while hi - lo > 2.0 * f64::EPSILON * (lo.abs().max(hi.abs()) + norm * 1e-3) {
+            // Until the bracket is BRACKET of its ends (or of ‖A‖ near zero) wide: the
+            // Rayleigh quotient below finishes the value.
+            while hi - lo > BRACKET * (lo.abs().max(hi.abs()) + norm * 1e-3) {
                 let mid = 0.5 * (lo + hi);
                 if mid <= lo || mid >= hi {
                     break;
@@ -180,16 +188,31 @@ impl SymmetricBand {
                     lo = mid;
                 }
             }
-            let value = 0.5 * (lo + hi);
-            values.push(value);
+            values.push((lo, hi));
             floor = lo;
         }
         let mut pairs: Vec<(f64, Vec<f64>)> = Vec::with_capacity(count);
-        for (index, &value) in values.iter().enumerate() {
-            let vector = self.inverse_iteration(value, norm, &pairs, index)?;
+        for (index, &(lo, hi)) in values.iter().enumerate() {
+            let vector = self.inverse_iteration(0.5 * (lo + hi), norm, &pairs, index)?;
+            // The Rayleigh quotient of the unit vector: its error is of the order of the
+            // vector's squared, ε‖A‖ here, within the bracket that holds the eigenvalue.
+            let value = self.rayleigh_quotient(&vector).clamp(lo, hi);
             pairs.push((value, vector));
         }
         Ok(pairs)
+    }
+
+    /// xᵀ A x for a unit vector `x`.
+    fn rayleigh_quotient(&self, x: &[f64]) -> f64 {
+        let (n, b) = (self.n, self.b);
+        let mut sum = 0.0;
+        for i in 0..n {
+            let row = i.saturating_sub(b)..i;
+            // The lower band's off-diagonal entries count twice (symmetry).
+            let off: f64 = row.map(|j| self.get(i, j) * x[j]).sum();
+            sum += x[i] * (self.get(i, i) * x[i] + 2.0 * off);
+        }
+        sum
     }
 
     /// The unit eigenvector of the eigenvalue `value`: three steps of inverse iteration
