@@ -2874,6 +2874,16 @@ output_interval = 0.1
         }
     }
 
+    /// Asserts that `key`'s expectation ends with the choice it applies to.
+    fn assert_condition(key: &riserdyn::schema::Key, condition: &str) {
+        assert!(
+            key.expects.ends_with(condition),
+            "{}: {} does not end with {condition}",
+            key.key,
+            key.expects
+        );
+    }
+
     #[test]
     fn each_wave_key_of_a_kind_says_which_kinds_it_applies_to() {
         for key in KEYS {
@@ -2883,13 +2893,7 @@ output_interval = 0.1
             if let Some(owners) = wave_key_owners(leaf) {
                 let names: Vec<String> =
                     owners.iter().map(|o| format!("\"{}\"", o.name())).collect();
-                let condition = format!("(kind = {})", names.join(" or "));
-                assert!(
-                    key.expects.ends_with(&condition),
-                    "{}: {} does not end with {condition}",
-                    key.key,
-                    key.expects
-                );
+                assert_condition(key, &format!("(kind = {})", names.join(" or ")));
             }
         }
     }
@@ -2907,12 +2911,7 @@ output_interval = 0.1
                 ContentsOwner::Flowing => "(model = \"steady\" or \"slug\")".to_string(),
                 ContentsOwner::SlugModel(s) => format!("(slug_model = \"{}\")", s.name()),
             };
-            assert!(
-                key.expects.ends_with(&condition),
-                "{}: {} does not end with {condition}",
-                key.key,
-                key.expects
-            );
+            assert_condition(key, &condition);
         }
     }
 

@@ -317,15 +317,9 @@ fn run(
         checked: Instant::now(),
         raised: None,
     };
-    let mut recorder = Tee(
-        Tee(
-            &mut collect,
-            ExtremesRecorder::new(sim.system().elements(), loaded.case.extremes_start_time()),
-        ),
-        riserdyn_study::run::fatigue_recorder(&sim),
-    );
+    let mut recorder = Tee(&mut collect, riserdyn_study::run::along_riser(&sim));
     let outcome = py.detach(|| sim.run_until(&mut recorder, &stop));
-    let Tee(Tee(_, extremes), fatigue) = recorder;
+    let Tee(_, Tee(extremes, fatigue)) = recorder;
     let fatigue = fatigue.map(FatigueRecorder::finish);
     let tables = Tables {
         extremes: &extremes,

@@ -177,12 +177,11 @@ pub fn run_into(
     side: &mut impl Recorder,
     stop: &AtomicBool,
 ) -> std::io::Result<RunEnd> {
-    let extremes = ExtremesRecorder::new(sim.system().elements(), sim.case().extremes_start_time());
-    let mut recorder = Tee(Tee(Tee(writer, extremes), fatigue_recorder(sim)), side);
+    let mut recorder = Tee(Tee(writer, along_riser(sim)), side);
     let start = Instant::now();
     let outcome = sim.run_until(&mut recorder, stop);
     let wall_time = start.elapsed().as_secs_f64();
-    let Tee(Tee(Tee(mut writer, extremes), fatigue), _) = recorder;
+    let Tee(Tee(mut writer, Tee(extremes, fatigue)), _) = recorder;
     let ended = Ended::of(&outcome);
     let mut summary = summary(loaded, sim, &ended, wall_time);
     let arc = layout.arc_length_element();
@@ -204,8 +203,16 @@ pub fn run_into(
     })
 }
 
+/// The recorders of what a run keeps along the riser besides its samples: the
+/// extremes (from the case's `extremes.start_time`), and the fatigue damage when the
+/// case has `[fatigue]`.
+pub fn along_riser(sim: &Simulation) -> Tee<ExtremesRecorder, Option<FatigueRecorder>> {
+    let extremes = ExtremesRecorder::new(sim.system().elements(), sim.case().extremes_start_time());
+    Tee(extremes, fatigue_recorder(sim))
+}
+
 /// The recorder of a run's fatigue damage, when the case has `[fatigue]`.
-pub fn fatigue_recorder(sim: &Simulation) -> Option<FatigueRecorder> {
+fn fatigue_recorder(sim: &Simulation) -> Option<FatigueRecorder> {
     let case = sim.case();
     let f = case.fatigue.as_ref()?;
     Some(FatigueRecorder::new(

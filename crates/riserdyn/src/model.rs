@@ -1209,17 +1209,11 @@ impl Checker {
         } else {
             value >= r.lo
         };
-        let bracket = if r.lo_open { "(" } else { "[" };
         self.finite(
             key,
             value,
             |v| low && v <= r.hi,
-            &format!(
-                "a number in {bracket}{}, {}] ({unit}): {}",
-                format_number(r.lo),
-                format_number(r.hi),
-                r.why
-            ),
+            &format!("a number in {} ({unit}): {}", r.interval(), r.why),
         );
     }
 

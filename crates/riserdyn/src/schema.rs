@@ -1058,17 +1058,22 @@ pub const RANGES: &[Range] = &[
 /// of 100,000 elements takes about 10 s).
 pub const MAX_ELEMENTS: usize = 100_000;
 
+impl Range {
+    /// The interval as written: `(0, 20000]`, `[0, 1e10]`.
+    pub fn interval(&self) -> String {
+        let bracket = if self.lo_open { "(" } else { "[" };
+        format!(
+            "{bracket}{}, {}]",
+            crate::model::format_number(self.lo),
+            crate::model::format_number(self.hi)
+        )
+    }
+}
+
 impl std::fmt::Display for Range {
     /// `(0, 20000]: 20 km, longer than any riser or mooring line`.
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let bracket = if self.lo_open { "(" } else { "[" };
-        write!(
-            f,
-            "{bracket}{}, {}]: {}",
-            crate::model::format_number(self.lo),
-            crate::model::format_number(self.hi),
-            self.why
-        )
+        write!(f, "{}: {}", self.interval(), self.why)
     }
 }
 
