@@ -137,7 +137,8 @@ class MoorDynBench(common.MoorDynRiser):
 
     def run_core(self, duration: float):
         """One Step call over the whole duration with the pins still (no coupling, no
-        Python in the loop): MoorDyn's own cost per internal step."""
+        Python in the loop): MoorDyn's own cost per internal step, in still water
+        unless MoorDyn computes its own waves (MoorDynSettings.own_waves)."""
         x, v = self._coupled(0.0, 0.0)
         v = [0.0] * len(v)
         t0, c0 = time.perf_counter(), time.process_time()
@@ -146,11 +147,11 @@ class MoorDynBench(common.MoorDynRiser):
         return time.perf_counter() - t0, time.process_time() - c0
 
 
-def moordyn(cdict, scheme, dt, workdir, duration, ic_tmax=100.0, core=False):
-    # Without the axial Froude-Krylov force, so that MoorDyn solves riserdyn's model
-    # (validation/README.md; no effect without waves).
+def moordyn(cdict, scheme, dt, workdir, duration, ic_tmax=100.0, core=False, own_waves=False):
+    # The full water acceleration, normal and axial, as riserdyn applies it since its
+    # axial Froude-Krylov force (docs/model.md); own_waves: MoorDyn computes the wave.
     s = common.MoorDynSettings(dt=dt, scheme=scheme, coupling_dt=dt, ic_tmax=ic_tmax,
-                               tangential_wave_accel=False)
+                               own_waves=own_waves)
     try:
         m = MoorDynBench(cdict, s, workdir)
     except Exception:

@@ -8,9 +8,11 @@
    default step (process CPU: start, statics, time loop, results files) against MoorDyn
    v2 stepping the same riser at dtM = 5 ms with RK2 (its default scheme), both as
    driven from Python with the wave kinematics (bench/compare.py's driver) and its C++
-   stepping alone (one Step call, still water: a lower bound of its cost). Accuracy of
-   each: RMS of the top-tension difference to riserdyn's Dormand-Prince rtol 1e-9
-   reference over 200-400 s, % of its range.
+   stepping alone (one Step call, still water: a lower bound of its cost); and both
+   codes computing the wave themselves (MoorDyn's WaveKin 7 in C++, one Step call,
+   against riserdyn on the same model: own_waves_part). Accuracy of each: RMS of the
+   top-tension difference to riserdyn's Dormand-Prince rtol 1e-9 reference of the same
+   model over 200-400 s, % of its range.
 2. mesh: T2 (the embedded default case) at 640 elements, 40 s: generalized-alpha at its
    default step against RK4 at its default (stable) step, same binary; RMS of the
    top-tension difference between them over 10-40 s, % of RK4's range.
@@ -76,9 +78,10 @@ def rms_pct(t, x, ref_t, ref, t0):
 
 def moordyn_part(work: Path, repeat: int) -> dict:
     case = str(REPO / "validation" / "cases" / "wave_free" / "case.toml")
-    _, rt, ref, _ = run(case, work / "ref", ["simulation.integrator=dormand-prince",
-                                              "simulation.rtol=1e-9", "simulation.atol=1e-9"], 1)
-    cpu, t, x, s = run(case, work / "ga", ["simulation.integrator=generalized-alpha"], repeat)
+    ga_sets = ["simulation.integrator=generalized-alpha"]
+    dp_sets = ["simulation.integrator=dormand-prince", "simulation.rtol=1e-9", "simulation.atol=1e-9"]
+    _, rt, ref, _ = run(case, work / "ref", dp_sets, 1)
+    cpu, t, x, s = run(case, work / "ga", ga_sets, repeat)
     ga = {"cpu_s": cpu, "step_s": s["time_step_s"], "steps": s["steps"],
           "force_evaluations": s["force_evaluations"], "factorizations": s["factorizations"],
           "error_pct": rms_pct(t, x, rt, ref, 200.0),
@@ -91,11 +94,32 @@ def moordyn_part(work: Path, repeat: int) -> dict:
                 for _ in range(repeat)), key=lambda c: c[1])
     # MoorDyn's outputs are at riserdyn's times (bench/compare.py interpolates onto them).
     md_err = rms_pct(mt, mtop, rt, ref, 200.0)
+    own = own_waves_part(case, cdict, work, repeat, ga_sets, dp_sets)
     return {"riserdyn_generalized_alpha": ga,
             "moordyn_rk2_5ms": {"cpu_s_as_driven": md_cpu, "wave_input_s": kin,
                                 "cpu_s_cpp_only": core[1], "steps": n, "error_pct": md_err},
+            "own_waves": own,
             "ratio_as_driven": md_cpu / cpu, "ratio_cpp_only": core[1] / cpu,
             "ratio_as_driven_less_wave_input": (md_cpu - kin) / cpu}
+
+
+def own_waves_part(case: str, cdict: dict, work: Path, repeat: int, ga_sets, dp_sets) -> dict:
+    """The same wave computed by each code itself: MoorDyn's WaveKin 7 (the regular
+    wave summed at every node and evaluation, in C++; one Step call over the 400 s)
+    against riserdyn's run of the same model (the kinematics stretched as MoorDyn's,
+    `wheeler` over MoorDyn's water depth: common.moordyn_own_wave_file)."""
+    model = ["waves.stretching=wheeler", f"sea.depth={common.moordyn_depth(cdict)!r}"]
+    _, rt, ref, _ = run(case, work / "own-ref", dp_sets + model, 1)
+    cpu, t, x, _ = run(case, work / "own-ga", ga_sets + model, repeat)
+    own_case, _ = common.run_riserdyn(Path(case), work / "own-cdict", model, BINARY)
+    core = min((compare.moordyn(own_case, "rk2", 0.005, work / "own-md-core", 400.0,
+                                core=True, own_waves=True) for _ in range(repeat)),
+               key=lambda c: c[1])
+    # its accuracy from a run with a Step call every 5 ms (Python only between them)
+    mt, mtop, *_ = compare.moordyn(own_case, "rk2", 0.005, work / "own-md", 400.0, own_waves=True)
+    return {"riserdyn_cpu_s": cpu, "riserdyn_error_pct": rms_pct(t, x, rt, ref, 200.0),
+            "moordyn_cpu_s_cpp": core[1], "moordyn_error_pct": rms_pct(mt, mtop, rt, ref, 200.0),
+            "ratio": core[1] / cpu}
 
 
 def mesh_part(work: Path, repeat: int) -> dict:

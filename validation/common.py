@@ -212,6 +212,12 @@ class MoorDynSettings:
     ic_tmax: float = 300.0  # TmaxIC, s
     ic_thresh: float = 1e-6  # threshIC
     tangential_wave_accel: bool = True  # False: feed only the normal part (diagnostic)
+    # True: MoorDyn computes the regular wave itself at every node and evaluation
+    # (WaveKin 7, wave_frequencies.txt) instead of being fed riserdyn's kinematics once
+    # per Step call (WaveKin 1). Its own waves are always stretched to the surface as
+    # riserdyn's `wheeler` over MoorDyn's water depth and have no build-up, so the case
+    # must say so (moordyn_own_wave_file checks).
+    own_waves: bool = False
 
 
 def moordyn_input(case: dict, s: MoorDynSettings) -> str:
@@ -250,20 +256,20 @@ def moordyn_input(case: dict, s: MoorDynSettings) -> str:
     if abs(r.get("poisson_ratio", 0.5) - 0.5) > 1e-12:
         raise ValueError("MoorDyn's tension is EA strain: riserdyn needs poisson_ratio 0.5")
     bed = case.get("seabed")
+    depth = moordyn_depth(case)
     if bed:
-        depth, kbot, cbot, mu = (
-            bed["depth"],
+        kbot, cbot, mu = (
             bed["normal_stiffness"],
             bed["normal_damping"],
             bed["friction_coefficient"],
         )
     else:
-        depth, kbot, cbot, mu = NO_SEABED_DEPTH, 0.0, 0.0, 0.0
+        kbot, cbot, mu = 0.0, 0.0, 0.0
     ends = case["ends"]
     bx, by = ends["bottom"]
     tx, ty = ends["top"]
     bottom_type = "Coupled" if ends.get("bottom_motion") else "Fixed"
-    wavekin = 1 if wave_of(case) else 0
+    wavekin = (7 if s.own_waves else 1) if wave_of(case) else 0
     return f"""--------------------- MoorDyn Input File ------------------------------------
 riserdyn validation: {case.get('name', 'case')} (written by validation/common.py)
 ---------------------- LINE TYPES ----------------------------------------------------------------------
@@ -299,6 +305,36 @@ ID   LineType   AttachA  AttachB  UnstrLen  NumSegs  LineOutputs
 """
 
 
+def moordyn_depth(case: dict) -> float:
+    """MoorDyn's WtrDpth for the case: the seabed's depth, or far below the riser."""
+    bed = case.get("seabed")
+    return bed["depth"] if bed else NO_SEABED_DEPTH
+
+
+def moordyn_own_wave_file(case: dict) -> str:
+    """wave_frequencies.txt of the case's regular wave for MoorDyn's WaveKin 7.
+
+    MoorDyn's elevation is sum A_j sin(w_j t - k_j x + p_j) (waves/SpectrumKin.cpp),
+    riserdyn's a cos(k x - w t + phi) = a sin(w t - k x - phi + pi/2): one component
+    of complex amplitude a exp(i (pi/2 - phi)), after the zero-frequency line MoorDyn
+    requires. Its kinematics are stretched as riserdyn's `wheeler` over WtrDpth and
+    start at full height, so the case must use stretching "wheeler", sea.depth equal to
+    moordyn_depth(case) and no ramp; the wave number follows from its dispersion
+    relation at that depth, which a deep-water case equals."""
+    w = case["waves"]
+    checks = {
+        "waves.stretching": (w.get("stretching"), "wheeler"),
+        "waves.ramp": (w.get("ramp", 0.0), 0.0),
+        "sea.depth": (case["sea"]["depth"], moordyn_depth(case)),
+    }
+    for key, (value, needed) in checks.items():
+        if value != needed:
+            raise ValueError(f"MoorDyn's own waves need {key} = {needed!r}, not {value!r}")
+    a, omega = 0.5 * w["height"], 2 * math.pi / w["period"]
+    p = 0.5 * math.pi - w.get("phase", 0.0)
+    return f"0.0 0.0 0.0\n{omega!r} {a * math.cos(p)!r} {a * math.sin(p)!r}\n"
+
+
 @contextmanager
 def quiet_stdout(log_path: Path):
     """Sends the C library's stdout (fd 1) to a log file for the duration."""
@@ -326,12 +362,16 @@ class MoorDynRiser:
         self.workdir = workdir
         self.file = workdir / "riser.dat"
         self.file.write_text(moordyn_input(case, settings))
+        own_waves = settings.own_waves and wave_of(case) is not None
+        if own_waves:
+            (workdir / "wave_frequencies.txt").write_text(moordyn_own_wave_file(case))
         self.log = workdir / "moordyn.log"
         ends = case["ends"]
         self.top = PinPath(ends["top"], ends.get("top_motion"))
         self.bottom = PinPath(ends["bottom"], ends.get("bottom_motion"))
         self.bottom_coupled = bool(ends.get("bottom_motion"))
-        self.wave = wave_of(case)
+        # the wave this driver feeds MoorDyn (None when MoorDyn computes its own)
+        self.wave = None if own_waves else wave_of(case)
         self.n = case["riser"]["elements"]
         self.l0 = case["riser"]["length"] / self.n
         self.ea = case["riser"]["axial_stiffness"]
