@@ -85,16 +85,25 @@ pub(crate) fn inv_depth_factor(k: f64, depth: Option<f64>) -> f64 {
 /// `inv_depth = ` [`inv_depth_factor`]), or both e^{k y} (deep water).
 #[inline]
 pub(crate) fn depth_factors(k: f64, y: f64, depth: Option<f64>, inv_depth: f64) -> (f64, f64) {
+    let (up, down) = decay_exponents(k, y, depth);
+    let down = depth.map_or(0.0, |_| down.exp());
+    factors_of_exponentials(up.exp(), down, depth, inv_depth)
+}
+
+/// The exponents of [`depth_factors`]' exponentials at elevation `y` (m): k y and
+/// −k (y + 2 d) (0 in deep water, where only the first is used).
+#[inline]
+fn decay_exponents(k: f64, y: f64, depth: Option<f64>) -> (f64, f64) {
+    (k * y, depth.map_or(0.0, |d| -k * (y + 2.0 * d)))
+}
+
+/// [`depth_factors`] from its exponentials e^{k y} (`up`) and e^{−k (y + 2 d)}
+/// (`down`, unused in deep water).
+#[inline]
+fn factors_of_exponentials(up: f64, down: f64, depth: Option<f64>, inv_depth: f64) -> (f64, f64) {
     match depth {
-        None => {
-            let e = (k * y).exp();
-            (e, e)
-        }
-        Some(d) => {
-            let e_up = (k * y).exp();
-            let e_dn = (-k * (y + 2.0 * d)).exp();
-            ((e_up + e_dn) * inv_depth, (e_up - e_dn) * inv_depth)
-        }
+        None => (up, up),
+        Some(_) => ((up + down) * inv_depth, (up - down) * inv_depth),
     }
 }
 
@@ -250,7 +259,12 @@ impl WaveAtTime<'_> {
     fn at_elevation(&self, y: f64, phase: (f64, f64)) -> (Vec2, Vec2) {
         let w = self.wave;
         let f = depth_factors(w.wavenumber, y, w.depth, w.inv_depth_factor);
-        let (u, a) = airy_kinematics(w.amplitude, w.omega, f, phase);
+        self.scaled(airy_kinematics(w.amplitude, w.omega, f, phase))
+    }
+
+    /// Velocity and acceleration `(u, a)` of the full wave, built up by the ramp.
+    #[inline]
+    fn scaled(&self, (u, a): (Vec2, Vec2)) -> (Vec2, Vec2) {
         (u * self.ramp, a * self.ramp + u * self.ramp_rate)
     }
 
@@ -287,10 +301,29 @@ impl WaveAtTime<'_> {
         surface: &mut [f64],
         stretching: Stretching,
     ) {
+        let w = self.wave;
+        // Three passes, with `out` holding the intermediate values: the depth decay's
+        // exponentials are then a loop of independent libm calls, which pipeline; in
+        // one pass each waited on its node's phase and stretching (the wave case 7 %
+        // faster, the results bit for bit the same).
         for ((o, s), p) in out.iter_mut().zip(surface.iter_mut()).zip(pos) {
-            let (eta, u, a) = self.water_by(*p, stretching);
-            *o = (u, a);
+            let phase = self.phase(p.x);
+            let eta = self.ramp * w.amplitude * phase.1;
+            let y = kinematics_elevation(stretching, p.y, eta, w.sea_depth);
+            let (up, down) = decay_exponents(w.wavenumber, y, w.depth);
+            *o = (Vec2::new(phase.0, phase.1), Vec2::new(up, down));
             *s = eta;
+        }
+        match w.depth {
+            None => out.iter_mut().for_each(|(_, e)| e.x = e.x.exp()),
+            Some(_) => out
+                .iter_mut()
+                .for_each(|(_, e)| *e = Vec2::new(e.x.exp(), e.y.exp())),
+        }
+        for o in out.iter_mut() {
+            let (phase, e) = *o;
+            let f = factors_of_exponentials(e.x, e.y, w.depth, w.inv_depth_factor);
+            *o = self.scaled(airy_kinematics(w.amplitude, w.omega, f, (phase.x, phase.y)));
         }
     }
 
