@@ -132,6 +132,42 @@ struct StepFailure {
     non_finite: bool,
 }
 
+/// max_i w_i |s y_i| of a Newton solve `y` with weights `w` and scale `s`: each
+/// product as the convergence test defines it, their maximum over four lanes (the
+/// maximum of finite values does not depend on the order).
+fn largest_weighted(y: &[f64], w: &[f64], s: f64) -> f64 {
+    let weighted = |y: f64, w: f64| (s * y).abs() * w;
+    let mut lanes = [0.0_f64; 4];
+    let (ys, ws) = (y.chunks_exact(4), w.chunks_exact(4));
+    let tail = ys
+        .remainder()
+        .iter()
+        .zip(ws.remainder())
+        .fold(0.0_f64, |m, (&y, &w)| m.max(weighted(y, w)));
+    for (y4, w4) in ys.zip(ws) {
+        for k in 0..4 {
+            lanes[k] = lanes[k].max(weighted(y4[k], w4[k]));
+        }
+    }
+    lanes.iter().fold(tail, |m, &l| m.max(l))
+}
+
+/// The degree of freedom of [`largest_weighted`]'s maximum (the first), or the first
+/// whose product is not finite.
+fn worst_index(y: &[f64], w: &[f64], s: f64) -> usize {
+    let mut worst = (0, 0.0_f64);
+    for (i, (&y, &w)) in y.iter().zip(w).enumerate() {
+        let weighted = (s * y).abs() * w;
+        if !weighted.is_finite() {
+            return i;
+        }
+        if weighted > worst.1 {
+            worst = (i, weighted);
+        }
+    }
+    worst.0
+}
+
 /// The generalised-α integrator holding the current state.
 #[derive(Clone, Debug)]
 pub struct GeneralizedAlpha {
@@ -357,7 +393,6 @@ impl GeneralizedAlpha {
         let mut refactor = self.lu.is_none() || (self.lu_step - h).abs() > 1e-9 * h;
         let mut previous_correction = f64::NAN;
         let mut fresh = false;
-        let mut worst_dof = 0;
         for _ in 0..self.settings.max_iterations {
             sys.evaluate(t, &p.x, &p.v);
             self.stats.force_evaluations += 1;
@@ -390,34 +425,35 @@ impl GeneralizedAlpha {
             let lu = self.lu.as_ref().expect("factorised above");
             // S Δ = −r: the solve of S y = r, then Δ = −y below.
             lu.solve_in_place(&mut self.residual);
-            let (mut correction, mut index) = (0.0_f64, 0);
+            if let Some(index) = first_non_finite(&self.residual) {
+                return Err(StepFailure {
+                    index,
+                    non_finite: true,
+                });
+            }
             let scale = bp * h * h;
             let ratio = (1.0 - c.alpha_f) / (1.0 - c.alpha_m);
             let gph = gp * h;
-            for (i, (((((&y, acc), a), x), v), &w)) in self
+            for ((((&y, acc), a), x), v) in self
                 .residual
                 .iter()
                 .zip(&mut p.acc)
                 .zip(&mut p.a)
                 .zip(&mut p.x)
                 .zip(&mut p.v)
-                .zip(&self.weights)
-                .enumerate()
             {
                 let d = -y;
                 *acc += d;
                 *a += ratio * d;
                 *x += scale * d;
                 *v += gph * d;
-                let weighted = (scale * d).abs() * w;
-                if weighted > correction || !d.is_finite() {
-                    (correction, index) = (weighted, i);
-                }
             }
-            worst_dof = index;
+            // The update and the largest weighted correction in two loops: the first
+            // vectorises, and the second's maximum needs no index (found on failure).
+            let correction = largest_weighted(&self.residual, &self.weights, scale);
             if !correction.is_finite() {
                 return Err(StepFailure {
-                    index,
+                    index: worst_index(&self.residual, &self.weights, scale),
                     non_finite: true,
                 });
             }
@@ -441,7 +477,7 @@ impl GeneralizedAlpha {
                 if fresh && contraction >= 1.0 {
                     // Diverging on an up-to-date matrix: let the step be halved.
                     return Err(StepFailure {
-                        index,
+                        index: worst_index(&self.residual, &self.weights, scale),
                         non_finite: false,
                     });
                 }
@@ -452,8 +488,9 @@ impl GeneralizedAlpha {
             }
             previous_correction = correction;
         }
+        // The last iteration's correction is still in `residual`.
         Err(StepFailure {
-            index: worst_dof,
+            index: worst_index(&self.residual, &self.weights, bp * h * h),
             non_finite: false,
         })
     }
@@ -482,6 +519,30 @@ impl GeneralizedAlpha {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_largest_weighted_correction_and_its_index_are_those_of_a_plain_scan() {
+        // Lengths around the four lanes (remainders 0-3), the maximum at every place.
+        for n in 1..=11 {
+            for at in 0..n {
+                let y: Vec<f64> = (0..n)
+                    .map(|i| if i == at { -3.5 } else { 0.1 * i as f64 - 0.3 })
+                    .collect();
+                let w: Vec<f64> = (0..n).map(|i| 1.0 + 0.01 * i as f64).collect();
+                let scan = y
+                    .iter()
+                    .zip(&w)
+                    .map(|(y, w)| (2.0 * y).abs() * w)
+                    .fold(0.0, f64::max);
+                assert_eq!(largest_weighted(&y, &w, 2.0), scan, "n = {n}, at {at}");
+                assert_eq!(worst_index(&y, &w, 2.0), at, "n = {n}");
+            }
+        }
+        // Ties go to the first; a non-finite product is the worst.
+        assert_eq!(worst_index(&[1.0, -1.0, 1.0], &[1.0; 3], 1.0), 0);
+        assert_eq!(worst_index(&[1.0, 9.0, f64::NAN], &[1.0; 3], 1.0), 2);
+        assert_eq!(worst_index(&[1.0, f64::INFINITY, 9.0], &[1.0; 3], 1.0), 1);
+    }
 
     /// Independent linear oscillators m a + c v + k x = f(t) (diagonal Newton matrix).
     struct Oscillators {

@@ -111,6 +111,20 @@ pub trait Integrator {
 
 /// Index of the first non-finite entry of `y`, if any.
 pub(crate) fn first_non_finite(y: &[f64]) -> Option<usize> {
+    // v · 0 is ±0 for finite v and NaN for ±∞ or NaN, so four running sums of those
+    // stay zero until an entry is not finite: a test that vectorises, where a scan for
+    // the index takes a branch per entry. The scan runs only when it fails.
+    let chunks = y.chunks_exact(4);
+    let mut lanes = [0.0_f64; 4];
+    let tail: f64 = chunks.remainder().iter().map(|v| v * 0.0).sum();
+    for c in chunks {
+        for k in 0..4 {
+            lanes[k] += c[k] * 0.0;
+        }
+    }
+    if lanes.iter().sum::<f64>() + tail == 0.0 {
+        return None;
+    }
     y.iter().position(|v| !v.is_finite())
 }
 
@@ -122,6 +136,29 @@ pub(crate) fn stage_sum(out: &mut [f64], y: &[f64], h: f64, terms: &[(f64, &[f64
             let ha = h * a;
             for (o, &ki) in out.iter_mut().zip(k) {
                 *o += ha * ki;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::first_non_finite;
+
+    #[test]
+    fn the_first_non_finite_entry_is_found_wherever_it_is() {
+        for n in 0..=9 {
+            let finite: Vec<f64> = (0..n).map(|i| [-0.0, 1e308, -1e-310, 3.0][i % 4]).collect();
+            assert_eq!(first_non_finite(&finite), None, "n = {n}");
+            for at in 0..n {
+                for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                    let mut y = finite.clone();
+                    y[at] = bad;
+                    if at + 1 < n {
+                        y[n - 1] = f64::NAN;
+                    }
+                    assert_eq!(first_non_finite(&y), Some(at), "n = {n}, {bad} at {at}");
+                }
             }
         }
     }
