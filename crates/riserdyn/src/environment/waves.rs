@@ -463,6 +463,39 @@ mod tests {
     }
 
     #[test]
+    fn fill_gives_each_point_what_water_gives_it() {
+        // fill's three passes against the one-point path, to the bit: both theories,
+        // every stretching, points deep, near the surface, above it, during the ramp.
+        let c = WaveComponent {
+            amplitude: 3.0,
+            period: 10.0,
+            phase: 0.3,
+        };
+        let pos: Vec<Vec2> = (0..23)
+            .map(|i| Vec2::new(37.0 * i as f64 - 200.0, 4.0 - 25.0 * i as f64))
+            .collect();
+        for theory in [WaveTheory::Deep, WaveTheory::Finite] {
+            for stretching in [Stretching::None, Stretching::Vertical, Stretching::Wheeler] {
+                let w = AiryWave::new(&c, theory, 20.0, stretching, 9.81, 555.0);
+                for t in [3.0, 31.7] {
+                    let at = w.at_time(t);
+                    let mut out = vec![(Vec2::ZERO, Vec2::ZERO); pos.len()];
+                    let mut surface = vec![0.0; pos.len()];
+                    at.fill(&pos, &mut out, &mut surface);
+                    for ((p, o), eta) in pos.iter().zip(&out).zip(&surface) {
+                        let (e, u, a) = at.water(*p);
+                        assert_eq!(
+                            (e, u, a),
+                            (*eta, o.0, o.1),
+                            "{theory:?} {stretching:?} {p:?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
     fn ramp_is_smooth() {
         assert_eq!(ramp_factor(0.0, 10.0).0, 0.0);
         assert_eq!(ramp_factor(10.0, 10.0).0, 1.0);
