@@ -14,8 +14,9 @@
    top-tension difference to riserdyn's Dormand-Prince rtol 1e-9 reference of the same
    model over 200-400 s, % of its range.
 2. mesh: T2 (the embedded default case) at 640 elements, 40 s: generalized-alpha at its
-   default step against RK4 at its default (stable) step, same binary; RMS of the
-   top-tension difference between them over 10-40 s, % of RK4's range.
+   default step against RK4 at its default (stable) step, same binary, the two
+   alternated (the ratio of the best of each, and the spread of the paired ratios);
+   RMS of the top-tension difference between them over 10-40 s, % of RK4's range.
 3. linear: T2, 40 s, generalized-alpha at a fixed step of 0.02 s, 80 against 640
    elements.
 4. study: `riserdyn study paper` (14 cases, one thread) with the default integrator
@@ -123,14 +124,24 @@ def own_waves_part(case: str, cdict: dict, work: Path, repeat: int, ga_sets, dp_
 
 
 def mesh_part(work: Path, repeat: int) -> dict:
+    """RK4 and generalized-alpha alternated `repeat` times: the ratio of the best CPU
+    of each, and the spread of the paired ratios (the machine drifts within a run)."""
     sets = ["riser.elements=640", "simulation.duration=40"]
-    rk_cpu, rt, rk, rs = run(None, work / "rk4-640", sets + ["simulation.integrator=rk4"], repeat)
-    ga_cpu, t, x, s = run(None, work / "ga-640", sets, repeat)
-    return {"rk4": {"cpu_s": rk_cpu, "step_s": rs["time_step_s"], "steps": rs["steps"]},
-            "generalized_alpha": {"cpu_s": ga_cpu, "step_s": s["time_step_s"], "steps": s["steps"],
+    pairs = []
+    for _ in range(repeat):
+        rk_cpu, rt, rk, rs = run(None, work / "rk4-640", sets + ["simulation.integrator=rk4"], 1)
+        ga_cpu, t, x, s = run(None, work / "ga-640", sets, 1)
+        pairs.append((rk_cpu, ga_cpu))
+    rk_best, ga_best = min(p[0] for p in pairs), min(p[1] for p in pairs)
+    paired = sorted(r / g for r, g in pairs)
+    return {"rk4": {"cpu_s": rk_best, "step_s": rs["time_step_s"], "steps": rs["steps"]},
+            "generalized_alpha": {"cpu_s": ga_best, "step_s": s["time_step_s"], "steps": s["steps"],
                                   "force_evaluations": s["force_evaluations"],
                                   "factorizations": s["factorizations"]},
-            "ratio": rk_cpu / ga_cpu, "rms_diff_pct_of_rk4_range": rms_pct(t, x, rt, rk, 10.0)}
+            "ratio": rk_best / ga_best,
+            "paired_ratios": {"min": paired[0], "median": float(np.median(paired)),
+                              "max": paired[-1]},
+            "rms_diff_pct_of_rk4_range": rms_pct(t, x, rt, rk, 10.0)}
 
 
 def linear_part(work: Path, repeat: int) -> dict:
