@@ -109,6 +109,13 @@ pub(crate) fn under_water(y: f64, eta: f64) -> bool {
     y <= eta || y.is_nan()
 }
 
+/// Whether an evaluation computes the water at the nodes or keeps the last one's.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Water {
+    Fresh,
+    Kept,
+}
+
 /// The nodes whose nodal loads an evaluation assembles.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Nodes {
@@ -482,7 +489,15 @@ impl RiserSystem {
     /// `vel` (m/s), all N + 1 nodes, filling `ws` with element tensions, nodal moments,
     /// the total nodal forces and the nodal mass matrices.
     pub fn evaluate(&self, t: f64, pos: &[Vec2], vel: &[Vec2], ws: &mut Workspace) {
-        self.evaluate_nodes(t, pos, vel, ws, Nodes::All);
+        self.evaluate_nodes(t, pos, vel, ws, Nodes::All, Water::Fresh);
+    }
+
+    /// As [`evaluate`](Self::evaluate), but with the water kinematics and the surface
+    /// elevation at each node kept from the last evaluation of `ws`, which must have
+    /// been an [`evaluate`](Self::evaluate) at the same time `t` (s) at positions
+    /// close to `pos` (docs/model.md, "The water within a step").
+    pub fn evaluate_keeping_water(&self, t: f64, pos: &[Vec2], vel: &[Vec2], ws: &mut Workspace) {
+        self.evaluate_nodes(t, pos, vel, ws, Nodes::All, Water::Kept);
     }
 
     /// As [`evaluate`](Self::evaluate) for what an output sample needs: every element's
@@ -491,10 +506,18 @@ impl RiserSystem {
     /// `ws` are left incomplete: their weight, Morison loads, seabed and masses, and so
     /// the water kinematics along the riser, are not evaluated.
     pub fn evaluate_internal_forces(&self, t: f64, pos: &[Vec2], vel: &[Vec2], ws: &mut Workspace) {
-        self.evaluate_nodes(t, pos, vel, ws, Nodes::Pins);
+        self.evaluate_nodes(t, pos, vel, ws, Nodes::Pins, Water::Fresh);
     }
 
-    fn evaluate_nodes(&self, t: f64, pos: &[Vec2], vel: &[Vec2], ws: &mut Workspace, nodes: Nodes) {
+    fn evaluate_nodes(
+        &self,
+        t: f64,
+        pos: &[Vec2],
+        vel: &[Vec2],
+        ws: &mut Workspace,
+        nodes: Nodes,
+        water: Water,
+    ) {
         let r = &self.riser;
         let n = self.elements();
         let (a_e, a_i) = (r.outer_area(), r.inner_area());
@@ -582,7 +605,8 @@ impl RiserSystem {
         // First the water kinematics at every node (a long chain of dependent operations
         // per node, which overlap when run back to back rather than between the loads
         // of node after node), then the loads.
-        for r in nodes.water(n).iter().filter(|r| !r.is_empty()) {
+        let fresh = water == Water::Fresh;
+        for r in nodes.water(n).iter().filter(|r| fresh && !r.is_empty()) {
             self.environment.node_kinematics(
                 t,
                 pos,

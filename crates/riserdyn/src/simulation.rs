@@ -213,7 +213,18 @@ struct RiserOde<'a> {
     contents_fields: [Vec<f64>; 3],
     /// Where the wave elevation is written out, x (m).
     elevation_x: f64,
+    /// The time (s) of the water kinematics `ws` holds for every node (NaN: none), and
+    /// at most how far (m) from the state of the last [`MechanicalSystem::evaluate`]
+    /// they were computed.
+    water_at: (f64, f64),
+    /// [`crate::environment::Environment::kinematics_wavenumber`], rad/m.
+    kinematics_wavenumber: f64,
 }
+
+/// The relative change of the water kinematics below which a Newton iteration keeps
+/// those of the last evaluation (docs/model.md, "The water within a step"): 1e-6 of the
+/// Morison loads, at the level of the rounding of the tensions (EA/l times 1e-13 m).
+const KEPT_WATER_CHANGE: f64 = 1e-6;
 
 impl RiserOde<'_> {
     /// Sets node positions and velocities from the state y = [x, v] and the pins'
@@ -228,6 +239,7 @@ impl RiserOde<'_> {
     fn evaluate_at(&mut self, t: f64, x: &[f64], v: &[f64]) {
         self.set_nodes(t, x, v);
         self.system.evaluate(t, &self.pos, &self.vel, &mut self.ws);
+        self.water_at = (t, 0.0);
     }
 
     /// Sets node positions and velocities from the free nodes' displacements `x` (m)
@@ -258,6 +270,7 @@ impl RiserOde<'_> {
         self.set_nodes(t, x, v);
         self.system
             .evaluate_internal_forces(t, &self.pos, &self.vel, &mut self.ws);
+        self.water_at = (f64::NAN, 0.0);
     }
 
     /// Force of each pin on the riser, N: what keeps the end node on its path,
@@ -335,6 +348,27 @@ impl MechanicalSystem for RiserOde<'_> {
     fn evaluate(&mut self, t: f64, x: &[f64], v: &[f64]) {
         self.time = t;
         self.evaluate_at(t, x, v);
+    }
+
+    /// Keeps the water kinematics in `ws` while the nodes are within
+    /// [`KEPT_WATER_CHANGE`] / k_e of where they were computed (k_e the environment's
+    /// [`kinematics_wavenumber`](crate::environment::Environment::kinematics_wavenumber)),
+    /// by the triangle inequality through the last `evaluate`'s state.
+    fn evaluate_near(&mut self, t: f64, x: &[f64], v: &[f64], moved: f64) {
+        let (time, from) = self.water_at;
+        let distance = moved + from;
+        if time.to_bits() == t.to_bits()
+            && self.kinematics_wavenumber * distance <= KEPT_WATER_CHANGE
+        {
+            self.time = t;
+            self.set_nodes(t, x, v);
+            self.system
+                .evaluate_keeping_water(t, &self.pos, &self.vel, &mut self.ws);
+        } else {
+            self.time = t;
+            self.evaluate_at(t, x, v);
+            self.water_at = (t, moved);
+        }
     }
 
     fn residual(&self, a: &[f64], r: &mut [f64]) {
@@ -936,6 +970,8 @@ impl Simulation {
             time: 0.0,
             contents_fields: std::array::from_fn(|_| vec![0.0; n]),
             elevation_x: self.elevation_x(),
+            water_at: (f64::NAN, 0.0),
+            kinematics_wavenumber: self.system.environment().kinematics_wavenumber(),
         };
         let y0 = vec![0.0; ode.dim()];
         let time_step = self.fixed_time_step();

@@ -27,6 +27,17 @@ pub fn current_velocity(current: &Current, y: f64) -> f64 {
     unreachable!("profile sorted by decreasing y (checked by Case::validate)")
 }
 
+/// The profile's largest shear |du/dy| (1/s) and largest speed |u| (m/s).
+pub fn shear_and_speed(current: &Current) -> (f64, f64) {
+    let p = &current.profile;
+    let shear = p
+        .windows(2)
+        .map(|w| ((w[1].1 - w[0].1) / (w[1].0 - w[0].0)).abs())
+        .fold(0.0, f64::max);
+    let speed = p.iter().map(|(_, u)| u.abs()).fold(0.0, f64::max);
+    (shear, speed)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

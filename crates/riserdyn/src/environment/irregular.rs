@@ -183,6 +183,11 @@ pub struct WaveCache {
 const KEPT_PHASORS: usize = 4;
 
 impl IrregularWave {
+    /// The largest wave number of the components, rad/m.
+    pub fn largest_wavenumber(&self) -> f64 {
+        self.components.iter().map(|c| c.k).fold(0.0, f64::max)
+    }
+
     /// The sea of `sea` by `theory`, built up over `ramp` s, its kinematics taken up to
     /// the surface by `stretching`, in water of gravity `gravity` (m/s²) and depth
     /// `depth` (m).

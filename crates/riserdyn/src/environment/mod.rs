@@ -70,6 +70,25 @@ impl Environment {
         }
     }
 
+    /// A wave number k_e (rad/m) on whose scale the water changes with position: the
+    /// kinematics and the surface elevation at two points δ apart differ by at most
+    /// about k_e δ times their largest values. For the waves 3 k_max (k_max the largest
+    /// wave number): the velocity gradient of a linear component is √2 k times its
+    /// speed at most, times 1 + k a ≤ 1.44 under Wheeler stretching (the surface's own
+    /// slope, k a below the breaking limit); for the current its largest shear over its
+    /// largest speed (at least 1 cm/s).
+    pub fn kinematics_wavenumber(&self) -> f64 {
+        let waves = self.wave.as_ref().map_or(0.0, |w| match w {
+            Wave::Regular(w) => w.wavenumber(),
+            Wave::Irregular(w) => w.largest_wavenumber(),
+        });
+        let current = self.current.as_ref().map_or(0.0, |c| {
+            let (shear, speed) = current::shear_and_speed(c);
+            shear / speed.max(0.01)
+        });
+        3.0 * waves + current
+    }
+
     /// True when the water is still (no waves, no current).
     pub fn is_still(&self) -> bool {
         self.wave.is_none() && self.current.is_none()

@@ -41,6 +41,14 @@ pub trait MechanicalSystem {
     /// velocities `v` (m/s); `residual`, `acceleration` and `newton_matrix` then refer
     /// to this state.
     fn evaluate(&mut self, t: f64, x: &[f64], v: &[f64]);
+    /// As [`evaluate`](Self::evaluate) at the time of its last call, for a state whose
+    /// displacements differ from that call's by at most `moved` (m) each (a Newton
+    /// iteration after the first): the system may keep what it computed there that
+    /// changes with position only on a far longer scale. By default a full evaluation.
+    fn evaluate_near(&mut self, t: f64, x: &[f64], v: &[f64], moved: f64) {
+        let _ = moved;
+        self.evaluate(t, x, v);
+    }
     /// `r = M a − F` at the last evaluated state (N).
     fn residual(&self, a: &[f64], r: &mut [f64]);
     /// `a = M⁻¹ F` at the last evaluated state (m/s²).
@@ -195,6 +203,8 @@ pub struct GeneralizedAlpha {
     contraction: f64,
     /// Weights of the displacement corrections in the convergence test.
     weights: Vec<f64>,
+    /// The least of them: a weighted correction over it bounds each displacement's.
+    least_weight: f64,
 }
 
 impl GeneralizedAlpha {
@@ -219,6 +229,7 @@ impl GeneralizedAlpha {
         };
         let mut y_out = point.x.clone();
         y_out.extend_from_slice(&point.v);
+        let weights = sys.correction_weights();
         Self {
             settings,
             coefficients: Coefficients::new(settings.spectral_radius),
@@ -236,7 +247,8 @@ impl GeneralizedAlpha {
             stats: Statistics::default(),
             initialized: false,
             contraction: 1.0,
-            weights: sys.correction_weights(),
+            least_weight: weights.iter().copied().fold(f64::INFINITY, f64::min),
+            weights,
         }
     }
 
@@ -393,8 +405,15 @@ impl GeneralizedAlpha {
         let mut refactor = self.lu.is_none() || (self.lu_step - h).abs() > 1e-9 * h;
         let mut previous_correction = f64::NAN;
         let mut fresh = false;
-        for _ in 0..self.settings.max_iterations {
-            sys.evaluate(t, &p.x, &p.v);
+        // How far the iterate has moved from the first iteration's state, m (each
+        // displacement at most): a correction's weighted size over the least weight.
+        let mut moved = 0.0;
+        for iteration in 0..self.settings.max_iterations {
+            if iteration == 0 {
+                sys.evaluate(t, &p.x, &p.v);
+            } else {
+                sys.evaluate_near(t, &p.x, &p.v, moved);
+            }
             self.stats.force_evaluations += 1;
             self.stats.newton_iterations += 1;
             sys.residual(&p.acc, &mut self.residual);
@@ -451,6 +470,7 @@ impl GeneralizedAlpha {
             // The update and the largest weighted correction in two loops: the first
             // vectorises, and the second's maximum needs no index (found on failure).
             let correction = largest_weighted(&self.residual, &self.weights, scale);
+            moved += correction / self.least_weight;
             if !correction.is_finite() {
                 return Err(StepFailure {
                     index: worst_index(&self.residual, &self.weights, scale),
