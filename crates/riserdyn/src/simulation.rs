@@ -356,16 +356,14 @@ impl MechanicalSystem for RiserOde<'_> {
     /// by the triangle inequality through the last `evaluate`'s state.
     fn evaluate_near(&mut self, t: f64, x: &[f64], v: &[f64], moved: f64) {
         let (time, from) = self.water_at;
-        let distance = moved + from;
+        self.time = t;
         if time.to_bits() == t.to_bits()
-            && self.kinematics_wavenumber * distance <= KEPT_WATER_CHANGE
+            && self.kinematics_wavenumber * (moved + from) <= KEPT_WATER_CHANGE
         {
-            self.time = t;
             self.set_nodes(t, x, v);
             self.system
                 .evaluate_keeping_water(t, &self.pos, &self.vel, &mut self.ws);
         } else {
-            self.time = t;
             self.evaluate_at(t, x, v);
             self.water_at = (t, moved);
         }

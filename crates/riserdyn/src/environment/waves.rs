@@ -307,9 +307,7 @@ impl WaveAtTime<'_> {
         // one pass each waited on its node's phase and stretching (the wave case 7 %
         // faster, the results bit for bit the same).
         for ((o, s), p) in out.iter_mut().zip(surface.iter_mut()).zip(pos) {
-            let phase = self.phase(p.x);
-            let eta = self.ramp * w.amplitude * phase.1;
-            let y = kinematics_elevation(stretching, p.y, eta, w.sea_depth);
+            let (phase, eta, y) = self.phase_surface_elevation(*p, stretching);
             let (up, down) = decay_exponents(w.wavenumber, y, w.depth);
             *o = (Vec2::new(phase.0, phase.1), Vec2::new(up, down));
             *s = eta;
@@ -329,12 +327,23 @@ impl WaveAtTime<'_> {
 
     #[inline(always)]
     fn water_by(&self, p: Vec2, stretching: Stretching) -> (f64, Vec2, Vec2) {
+        let (phase, eta, y) = self.phase_surface_elevation(p, stretching);
+        let (u, a) = self.at_elevation(y, phase);
+        (eta, u, a)
+    }
+
+    /// At point `p` (m): the phase (sin θ, cos θ), the surface elevation η (m) above or
+    /// below it, and the elevation (m) its kinematics are taken at by `stretching`.
+    #[inline(always)]
+    fn phase_surface_elevation(&self, p: Vec2, stretching: Stretching) -> ((f64, f64), f64, f64) {
         let w = self.wave;
         let phase = self.phase(p.x);
         let eta = self.ramp * w.amplitude * phase.1;
-        let y = kinematics_elevation(stretching, p.y, eta, w.sea_depth);
-        let (u, a) = self.at_elevation(y, phase);
-        (eta, u, a)
+        (
+            phase,
+            eta,
+            kinematics_elevation(stretching, p.y, eta, w.sea_depth),
+        )
     }
 }
 
